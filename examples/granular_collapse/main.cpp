@@ -13,32 +13,16 @@
 // on the lattice (50 x 30 particles).
 // Profiles are written at 0, t*, 2t*, ... (t* = sqrt(h0/g)), at --profile-times and at the
 // final time, each at the first step at or after the time and labelled with it.
-#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <limits>
 #include <silt/app/command_line.hpp>
+#include <silt/app/profile_output.hpp>
 #include <silt/app/run.hpp>
-#include <silt/io/atomic_file.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
 #include "granular_collapse.hpp"
-
-namespace {
-
-/// Appends one profile to the CSV: a row per station, the bed empty where there are no grains;
-/// free_surface (the top of water) is always empty in this dry case.
-void append_profile(std::ostringstream& csv, double t, const silt::analysis::Profile& bed) {
-  for (std::size_t k = 0; k < bed.stations.count; ++k) {
-    csv << t << ',' << bed.stations.at(k) << ",,";
-    if (bed.has(k)) csv << bed.height[k];
-    csv << '\n';
-  }
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
   return silt::app::guarded_main("granular_collapse", [&] {
@@ -76,37 +60,23 @@ int main(int argc, char** argv) {
       return 0;
     }
     silt::app::RunOptions options = cli.run();
-    for (const double t : extra_times) {
-      if (!(t >= 0 && t <= options.t_end)) {
-        throw silt::app::UsageError(
-            "--profile-times: " + silt::app::detail::number_text(t) +
-            " is outside [0, t-end = " + silt::app::detail::number_text(options.t_end) + "]");
-      }
-    }
+    silt::app::check_profile_times(extra_times, options.t_end);     // before the scene's errors
     if (!cli.given("--dx")) options.dx = setup.column_length / 50;  // follows --length
     setup.dx = options.dx;
     setup.validate();  // before any output folder exists
     silt::app::set_thread_count(options.threads);
 
-    // Profile times: 0, t*, 2t*, ... up to t_end, and the extra ones, in order.
-    std::vector<double> profile_times = extra_times;
+    // Profile times: 0, t*, 2t*, ... up to t_end, and the extra ones.
+    std::vector<double> case_times;
     for (int k = 0; k * setup.time_scale() <= options.t_end; ++k)
-      profile_times.push_back(k * setup.time_scale());
-    std::sort(profile_times.begin(), profile_times.end());
-    profile_times.erase(std::unique(profile_times.begin(), profile_times.end()),
-                        profile_times.end());
+      case_times.push_back(k * setup.time_scale());
+    silt::app::ProfileRecorder profiles(case_times, extra_times, options.t_end);
 
     auto solver = setup.make_solver();
     const double initial_mass = setup.grain_mass(solver);
     // The lattice column is l0 and h0 rounded to whole spacings: measure from what was built.
     const double initial_front = setup.front(solver);
-    std::ostringstream front_csv, profiles_csv;
-    front_csv << "t,front_m\n";
-    profiles_csv << "t,x,free_surface,bed\n";
-    front_csv.precision(9);
-    profiles_csv.precision(9);
-    std::size_t next_profile = 0;
-    double next_front = 0;
+    silt::app::SeriesRecorder front_csv("front.csv", {"front_m"}, silt::app::front_interval);
     double front = 0;
     silt::analysis::RestDetector rest(0.01);
     bool gate_parked = false;
@@ -115,23 +85,15 @@ int main(int argc, char** argv) {
       const double t = s.time();
       rest.update(t, setup.kinetic_energy(s));
       front = setup.front(s);
-      if (t >= next_front) {
-        front_csv << t << ',' << front << '\n';
-        while (next_front <= t) next_front += 0.005;  // at least every 0.01 s
-      }
-      // A profile at the first step at or after each requested time, labelled with that time
-      // (it lies within one step of it); a restart skips the times before it.
-      for (; next_profile < profile_times.size() && profile_times[next_profile] <= t;
-           ++next_profile) {
-        if (t - profile_times[next_profile] <= static_cast<double>(s.last_time_step()))
-          append_profile(profiles_csv, profile_times[next_profile], setup.bed_profile(s));
-      }
+      if (front_csv.due(t)) front_csv.add(t, {front});
+      profiles.sample(t, s.last_time_step(),
+                      [&](double label) { profiles.add(label, setup.bed_profile(s)); });
     });
     const auto final_bed = setup.bed_profile(solver);
-    append_profile(profiles_csv, solver.time(), final_bed);
+    profiles.add(solver.time(), final_bed);
 
-    silt::io::write_file_atomically(options.out / "front.csv", front_csv.str());
-    silt::io::write_file_atomically(options.out / "profiles.csv", profiles_csv.str());
+    front_csv.write(options.out);
+    profiles.write(options.out);
     const double final_mass = setup.grain_mass(solver);
     auto json = silt::app::summary("granular_collapse", solver, options, report);
     const auto stop = rest.stop_time();

@@ -30,9 +30,8 @@
 #include <cmath>
 #include <iostream>
 #include <silt/app/command_line.hpp>
+#include <silt/app/profile_output.hpp>
 #include <silt/app/run.hpp>
-#include <silt/io/atomic_file.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -42,58 +41,28 @@ namespace {
 
 using silt::examples::MovableBedDamBreak;
 
-/// The paper's profile times, s (Spinewine 2005 measured at these; the paper's Table 1).
-constexpr double paper_profile_times[] = {0.25, 0.5, 0.75, 1.0};
-/// Simulated time between rows of front.csv, s ("at least every 0.01 s").
-constexpr double front_interval = 0.005;
-
-/// Appends one profile to the CSV: a row per station, each column empty where absent.
-void append_profile(std::ostringstream& csv, double t, const silt::analysis::Profile& water,
-                    const silt::analysis::Profile& bed) {
-  for (std::size_t k = 0; k < bed.stations.count; ++k) {
-    csv << t << ',' << bed.stations.at(k) << ',';
-    if (water.has(k)) csv << water.height[k];
-    csv << ',';
-    if (bed.has(k)) csv << bed.height[k];
-    csv << '\n';
-  }
-}
+/// The profile times: 0 and the paper's, s (Spinewine 2005 measured at these; Table 1).
+constexpr double case_profile_times[] = {0.0, 0.25, 0.5, 0.75, 1.0};
 
 /// Runs the dam break with effective-pressure model EffectivePressure; writes every output.
 template <class EffectivePressure>
 int simulate(const MovableBedDamBreak& setup, const silt::app::RunOptions& options,
-             const std::string& model, const std::vector<double>& profile_times) {
+             const std::string& model, silt::app::ProfileRecorder& profiles) {
   auto solver = setup.make_solver<EffectivePressure>();
   const double initial_mass = setup.fluid_mass(solver);
   const double initial_sediment = setup.sediment_mass(solver);
-  std::ostringstream front_csv, profiles_csv;
-  front_csv << "t,front_m\n";
-  profiles_csv << "t,x,free_surface,bed\n";
-  front_csv.precision(9);
-  profiles_csv.precision(9);
-  std::size_t next_profile = 0;
-  double next_front = 0;
-  double front = 0;
+  silt::app::SeriesRecorder front_csv("front.csv", {"front_m"}, silt::app::front_interval);
   const auto report = silt::app::run(solver, options, [&](const auto& s) {
     const double t = s.time();
-    if (t >= next_front) {
-      front = setup.front(s);
-      front_csv << t << ',' << front << '\n';
-      while (next_front <= t) next_front += front_interval;
-    }
-    // A profile at the first step at or after each requested time, labelled with that time
-    // (it lies within one step of it); a restart skips the times before it.
-    for (; next_profile < profile_times.size() && profile_times[next_profile] <= t;
-         ++next_profile) {
-      if (t - profile_times[next_profile] <= static_cast<double>(s.last_time_step()))
-        append_profile(profiles_csv, profile_times[next_profile], setup.free_surface_profile(s),
-                       setup.bed_profile(s));
-    }
+    if (front_csv.due(t)) front_csv.add(t, {setup.front(s)});
+    profiles.sample(t, s.last_time_step(), [&](double label) {
+      profiles.add(label, setup.free_surface_profile(s), setup.bed_profile(s));
+    });
   });
-  front = setup.front(solver);
+  const double front = setup.front(solver);
 
-  silt::io::write_file_atomically(options.out / "front.csv", front_csv.str());
-  silt::io::write_file_atomically(options.out / "profiles.csv", profiles_csv.str());
+  front_csv.write(options.out);
+  profiles.write(options.out);
   const auto bed = setup.bed_profile(solver);
   double lowest_bed = setup.bed_thickness;
   for (std::size_t k = 0; k < bed.stations.count; ++k)
@@ -155,29 +124,13 @@ int main(int argc, char** argv) {
       return 0;
     }
     const silt::app::RunOptions& options = cli.run();
-    for (const double t : extra_times) {
-      if (!(t >= 0 && t <= options.t_end)) {
-        throw silt::app::UsageError(
-            "--profile-times: " + silt::app::detail::number_text(t) +
-            " is outside [0, t-end = " + silt::app::detail::number_text(options.t_end) + "]");
-      }
-    }
+    silt::app::ProfileRecorder profiles(case_profile_times, extra_times, options.t_end);
     setup.dx = options.dx;
     setup.validate();  // before any output folder exists
     silt::app::set_thread_count(options.threads);
 
-    std::vector<double> profile_times = extra_times;
-    profile_times.push_back(0.0);
-    for (const double t : paper_profile_times)
-      if (t <= options.t_end) profile_times.push_back(t);
-    std::sort(profile_times.begin(), profile_times.end());
-    profile_times.erase(std::unique(profile_times.begin(), profile_times.end()),
-                        profile_times.end());
-
     if (model == silt::examples::terzaghi_name)
-      return simulate<silt::effective_pressure::TerzaghiColumn>(setup, options, model,
-                                                                profile_times);
-    return simulate<silt::effective_pressure::FourtakasRogers>(setup, options, model,
-                                                               profile_times);
+      return simulate<silt::effective_pressure::TerzaghiColumn>(setup, options, model, profiles);
+    return simulate<silt::effective_pressure::FourtakasRogers>(setup, options, model, profiles);
   });
 }

@@ -43,9 +43,8 @@
 #include <iostream>
 #include <limits>
 #include <silt/app/command_line.hpp>
+#include <silt/app/profile_output.hpp>
 #include <silt/app/run.hpp>
-#include <silt/io/atomic_file.hpp>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,31 +56,17 @@ using silt::examples::RondonData;
 using silt::examples::SubmergedCollapse;
 using silt::examples::TimeSeries;
 
-/// Appends one profile to the CSV: a row per station, a column empty where it has no particles.
-void append_profile(std::ostringstream& csv, double t, const silt::analysis::Profile& surface,
-                    const silt::analysis::Profile& bed) {
-  for (std::size_t k = 0; k < bed.stations.count; ++k) {
-    csv << t << ',' << bed.stations.at(k) << ',';
-    if (surface.has(k)) csv << surface.height[k];
-    csv << ',';
-    if (bed.has(k)) csv << bed.height[k];
-    csv << '\n';
-  }
-}
-
 /// A summary key with a time in it: "rx_t0.66".
 std::string timed_key(const std::string& prefix, double t) {
   return prefix + "_t" + silt::app::detail::number_text(t);
 }
 
-/// Front samples every this much simulated time, s (the issue asks for at least every 0.01 s).
-constexpr double front_interval = 0.005;
 /// Base-pressure samples every this much simulated time, s.
 constexpr double pressure_interval = 0.01;
 
 template <class EffectivePressure>
 int simulate(const SubmergedCollapse& setup, const silt::app::RunOptions& options,
-             std::vector<double> profile_times, const std::string& model_name,
+             silt::app::ProfileRecorder& profiles, const std::string& model_name,
              const std::optional<RondonData>& data) {
   auto solver = setup.template make_solver<EffectivePressure>();
   const double initial_grain_mass = setup.grain_mass(solver);
@@ -90,65 +75,44 @@ int simulate(const SubmergedCollapse& setup, const silt::app::RunOptions& option
   const double initial_front = setup.deposit_front(setup.bed_profile(solver));
   const double initial_height = setup.bed_profile(solver).max().value_or(0.0);
 
-  // The data's profile times join the requested ones; their profiles are kept for R_x.
-  std::vector<double> data_times;
-  for (const auto& [t, label] : RondonData::profile_times)
-    if (t <= options.t_end) data_times.push_back(t);
-  profile_times.insert(profile_times.end(), data_times.begin(), data_times.end());
-  profile_times.push_back(0.0);
-  std::sort(profile_times.begin(), profile_times.end());
-  profile_times.erase(std::unique(profile_times.begin(), profile_times.end()), profile_times.end());
-  std::vector<std::pair<double, silt::analysis::Profile>> kept;  // at the data times
-
-  std::ostringstream front_csv, profiles_csv, pressure_csv;
-  front_csv << "t,front_m,tip_m\n";
-  profiles_csv << "t,x,free_surface,bed\n";
-  pressure_csv << "t,excess_pa,total_pa,lithostatic_pa,grains\n";
-  for (auto* csv : {&front_csv, &profiles_csv, &pressure_csv}) csv->precision(9);
-  std::size_t next_profile = 0;
-  double next_front = 0, next_pressure = 0, last_profile_time = -1;
+  // The bed profile at each requested time, by time: those at the data's times give R_x.
+  std::vector<std::pair<double, silt::analysis::Profile>> kept;
+  silt::app::SeriesRecorder front_csv("front.csv", {"front_m", "tip_m"}, silt::app::front_interval);
+  silt::app::SeriesRecorder pressure_csv("pore_pressure.csv",
+                                         {"excess_pa", "total_pa", "lithostatic_pa", "grains"},
+                                         pressure_interval);
   TimeSeries front, excess;
   silt::analysis::RestDetector rest(0.01);
   const auto report = silt::app::run(solver, options, [&](auto& s) {
     const double t = s.time();
     rest.update(t, setup.kinetic_energy(s));
-    const bool front_due = t >= next_front, pressure_due = t >= next_pressure;
-    const bool profile_due =
-        next_profile < profile_times.size() && profile_times[next_profile] <= t;
-    if (!front_due && !pressure_due && !profile_due) return;
+    if (!front_csv.due(t) && !pressure_csv.due(t) && !profiles.due(t)) return;
     const auto bed = setup.bed_profile(s);
     const auto surface = setup.free_surface_profile(s);
-    if (front_due) {
+    if (front_csv.due(t)) {
       const double f = setup.deposit_front(bed);
       front.add(t, f);
-      front_csv << t << ',' << f << ',' << setup.tip(s) << '\n';
-      while (next_front <= t) next_front += front_interval;
+      front_csv.add(t, {f, setup.tip(s)});
     }
-    if (pressure_due) {
+    if (pressure_csv.due(t)) {
       const auto base = setup.base_pressure(s, bed, surface);
       excess.add(t, base.excess());
-      pressure_csv << t << ',' << base.excess() << ',' << base.total << ',' << base.lithostatic
-                   << ',' << base.count << '\n';
-      while (next_pressure <= t) next_pressure += pressure_interval;
+      pressure_csv.add(
+          t, {base.excess(), base.total, base.lithostatic, static_cast<double>(base.count)});
     }
-    // A profile at the first step at or after each requested time, labelled with that time
-    // (it lies within one step of it); a restart skips the times before it.
-    for (; next_profile < profile_times.size() && profile_times[next_profile] <= t;
-         ++next_profile) {
-      const double label = profile_times[next_profile];
-      if (t - label > static_cast<double>(s.last_time_step())) continue;
-      append_profile(profiles_csv, label, surface, bed);
-      last_profile_time = label;
-      if (std::find(data_times.begin(), data_times.end(), label) != data_times.end())
-        kept.emplace_back(label, bed);
-    }
+    profiles.sample(t, s.last_time_step(), [&](double label) {
+      profiles.add(label, surface, bed);
+      kept.emplace_back(label, bed);
+    });
   });
   const auto final_bed = setup.bed_profile(solver);
-  if (solver.time() - last_profile_time > static_cast<double>(solver.last_time_step()))
-    append_profile(profiles_csv, solver.time(), setup.free_surface_profile(solver), final_bed);
-  silt::io::write_file_atomically(options.out / "front.csv", front_csv.str());
-  silt::io::write_file_atomically(options.out / "profiles.csv", profiles_csv.str());
-  silt::io::write_file_atomically(options.out / "pore_pressure.csv", pressure_csv.str());
+  // The final state, unless the last profile was taken in the last step.
+  const auto last_profile = profiles.last_time();
+  if (!last_profile || solver.time() - *last_profile > static_cast<double>(solver.last_time_step()))
+    profiles.add(solver.time(), setup.free_surface_profile(solver), final_bed);
+  front_csv.write(options.out);
+  profiles.write(options.out);
+  pressure_csv.write(options.out);
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto json = silt::app::summary("submerged_collapse", solver, options, report);
@@ -263,21 +227,18 @@ int main(int argc, char** argv) {
       return 0;
     }
     const silt::app::RunOptions options = cli.run();
-    for (const double t : extra_times) {
-      if (!(t >= 0 && t <= options.t_end)) {
-        throw silt::app::UsageError(
-            "--profile-times: " + silt::app::detail::number_text(t) +
-            " is outside [0, t-end = " + silt::app::detail::number_text(options.t_end) + "]");
-      }
-    }
+    // 0, the data's profile times (their profiles give R_x) and the requested ones.
+    std::vector<double> case_times = {0.0};
+    for (const auto& [t, label] : RondonData::profile_times) case_times.push_back(t);
+    silt::app::ProfileRecorder profiles(case_times, extra_times, options.t_end);
     setup.dx = options.dx;
     setup.validate();  // before any output folder exists
     silt::app::set_thread_count(options.threads);
     const auto data = RondonData::load(SILT_DATA_DIR);
     if (model == "fourtakas-rogers")
-      return simulate<silt::effective_pressure::FourtakasRogers>(setup, options, extra_times, model,
+      return simulate<silt::effective_pressure::FourtakasRogers>(setup, options, profiles, model,
                                                                  data);
-    return simulate<silt::effective_pressure::TerzaghiColumn>(setup, options, extra_times, model,
+    return simulate<silt::effective_pressure::TerzaghiColumn>(setup, options, profiles, model,
                                                               data);
   });
 }
