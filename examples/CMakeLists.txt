@@ -44,8 +44,15 @@ if(SILT_BUILD_TESTS)
       "-DKEYS=${silt_summary_keys};initial_length_m;initial_height_m;runout_m;final_height_m;stop_time_s;state_hash"
       "-DFILES=front.csv;profiles.csv;frames.pvd;frames/frame_000000.vtu"
       -P ${check})
+  add_test(NAME example.granular_collapse.smoke_explicit_viscosity
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:granular_collapse> -DMODE=smoke
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_granular_collapse_explicit
+      "-DARGS=--dx;0.0053;--t-end;0.06;--frames-every;0;--eta-max;50;--viscous-stage;explicit;--threads;1"
+      "-DKEYS=${silt_summary_keys};runout_m;viscous_stage;state_hash"
+      "-DFILES=front.csv;profiles.csv" -P ${check})
   foreach(bad "--aspect;0" "--length;-1" "--gate-speed;0" "--eta-max;0" "--profile-times;abc"
-          "--profile-times;0.1,x" "--profile-times;-0.1" "--profile-times;100" "--dx;0.02")
+          "--profile-times;0.1,x" "--profile-times;-0.1" "--profile-times;100" "--dx;0.02"
+          "--viscous-stage;semi" "--viscous-tolerance;0")
     string(REPLACE ";" "_" name "${bad}")
     add_test(NAME "example.granular_collapse.rejects${name}"
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:granular_collapse> -DMODE=bad_flag
@@ -88,7 +95,8 @@ if(SILT_BUILD_TESTS)
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/restart_movable_bed_dam_break -DCHECKPOINT_EVERY=0.01
       "-DARGS=--dx;0.05;--t-end;0.03;--frames-every;0;--threads;1" -P ${check})
   foreach(bad "--effective-pressure;bogus" "--dx;-1" "--dx;0.02" "--eta-max;0" "--profile-times;2"
-          "--profile-times;0.1,x" "--sound-speed-factor;0")
+          "--profile-times;0.1,x" "--sound-speed-factor;0" "--viscous-stage;semi"
+          "--viscous-tolerance;1")
     string(REPLACE ";" "_" name "${bad}")
     add_test(NAME "example.movable_bed_dam_break.rejects${name}"
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:movable_bed_dam_break> -DMODE=bad_flag

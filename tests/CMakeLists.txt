@@ -41,7 +41,8 @@ set(silt_compile_fail_cases
   "bad_eos|the equation-of-state policy does not satisfy silt::EquationOfState"
   "wrong_constructor_argument|a constructor argument is not one of this solver's policies"
   "multiphase_with_eos|name no equation_of_state or viscosity policy beside it"
-  "effective_pressure_without_water|an effective-pressure model needs a water phase")
+  "effective_pressure_without_water|an effective-pressure model needs a water phase"
+  "implicit_artificial_viscosity|an implicit viscous stage needs a viscosity linear")
 foreach(case IN LISTS silt_compile_fail_cases)
   string(REPLACE "|" ";" case "${case}")
   list(GET case 0 name)

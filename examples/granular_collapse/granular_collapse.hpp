@@ -61,7 +61,11 @@ namespace silt::examples {
 /// Eq. 12 as printed).
 struct GranularCollapse {
   using Viscosity = viscosity::Rheological<rheology::MuI>;
-  using Solver = silt::Solver<2, Viscosity, diffusion::DeltaSph>;
+  /// The solver with viscous stage Stage (viscous_stage::Implicit or Explicit).
+  template <class Stage>
+  using SolverWith = silt::Solver<2, Viscosity, diffusion::DeltaSph, Stage>;
+  /// The default solver: implicit viscosity, so that eta_max costs no time step.
+  using Solver = SolverWith<viscous_stage::Implicit>;
 
   static constexpr double g = 9.81;  ///< m/s^2
 
@@ -75,13 +79,15 @@ struct GranularCollapse {
   double static_friction_deg = 20.90;    ///< mu_s = tan(20.90 deg)
   double dynamic_friction_deg = 32.76;   ///< mu_2 = tan(32.76 deg)
   double inertial_number_scale = 0.279;  ///< I0
-  /// Cap on the apparent viscosity, Pa s. It bounds the viscous step 0.125 h^2 rho_0 / eta_max
-  /// (below the acoustic step from about 15 Pa s at dx = l0/50) and sets how fast material that
-  /// should be at rest creeps, |gamma_dot| ~ mu_s p / eta_max. Measured at dx = l0/25, front at
-  /// t = 0.3 s: 0.1847 m (eta_max = 1, at the flume end), 0.1494 (50), 0.1490 (100), 0.1459 m
-  /// (200), for 3039, 8900, 17800 and 35600 steps to 0.6 s: above 50 Pa s the front moves by
-  /// 0.3% per doubling (2% from 100 to 200) while the cost doubles, hence 50.
-  double eta_max = 50.0;
+  /// Cap on the apparent viscosity, Pa s. It sets how fast material that should be at rest
+  /// creeps, |gamma_dot| ~ mu_s p / eta_max. With the default implicit viscous stage it costs no
+  /// time step; with the explicit one (--viscous-stage explicit) it bounds the step by
+  /// 0.125 h^2 rho_0 / eta_max. Measured at dx = l0/25 to t = 0.6 s (one thread), runout:
+  /// implicit 0.19941 m (5e3 Pa s), 0.20007 (1e4), 0.19962 (2e4), 0.20003 (1e6), each about
+  /// 5860 steps and 10 s, and 0.20007 at 1e4 with the tolerance 1e-9 instead of 1e-8: halving or
+  /// doubling the cap or tightening the solve moves the runout by at most 0.3%. Explicit with
+  /// 50 Pa s: 0.21396 m (7% longer: the resting zones creep) in 8900 steps.
+  double eta_max = 1.0e4;
 
   // Numerics.
   double dx = 1.0e-3;                ///< particle spacing, m
@@ -91,6 +97,8 @@ struct GranularCollapse {
   /// t = 0.6 s at dx = l0/50 (see main.cpp).
   double flume_length_factor = 6.0;
   int gate_layers = 4;  ///< columns of gate particles (>= support radius / dx)
+  /// CG settings of the implicit viscous stage (viscous_stage::Implicit, the default solver's).
+  viscous_stage::Implicit implicit{};
 
   [[nodiscard]] double column_height() const { return aspect_ratio * column_length; }
   [[nodiscard]] double flume_length() const { return flume_length_factor * column_length; }
@@ -121,6 +129,7 @@ struct GranularCollapse {
 
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const {
+    implicit.validate();
     require_in_range("aspect_ratio", aspect_ratio, 0.0, 20.0, true);
     require_positive("column_length", column_length);
     require_non_negative("gate_speed", gate_speed);
@@ -160,7 +169,9 @@ struct GranularCollapse {
     return out;
   }
 
-  [[nodiscard]] Solver make_solver() const {
+  /// The collapse at t = 0: hydrostatic column behind the gate.
+  template <class Stage = viscous_stage::Implicit>
+  [[nodiscard]] SolverWith<Stage> make_solver() const {
     const Layout built = layout();
     SolverConfig<2> config;
     config.particle_spacing = dx;
@@ -170,14 +181,15 @@ struct GranularCollapse {
     tait.speed_of_sound = sound_speed_factor * std::sqrt(2 * g * column_height());
     if (built.gate_count != gate_count())
       throw std::logic_error("granular_collapse: gate_count() disagrees with the scene");
-    Solver solver(config, built.scene, tait, Viscosity{rheology()}, diffusion::DeltaSph{});
+    SolverWith<Stage> solver(config, built.scene, tait, Viscosity{rheology()},
+                             diffusion::DeltaSph{}, viscous_stage::settings<Stage>(implicit));
     solver.initialise_hydrostatic(column_height());
     // Hydrostatic density belongs to the column and the walls that hold it; the bed and the
     // wall downstream of the gate carry no grains yet and start at rest density.
     auto& p = solver.particles();
-    const auto& x = p.get<field::Position>();
-    const auto& kind = p.get<field::ParticleKind>();
-    auto& rho = p.get<field::Density>();
+    const auto& x = p.template get<field::Position>();
+    const auto& kind = p.template get<field::ParticleKind>();
+    auto& rho = p.template get<field::Density>();
     const double gate_end = column_length + gate_layers * dx;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (kind[i] == field::Kind::boundary && x[i][0] > gate_end) rho[i] = solver.rest_density();
@@ -185,14 +197,14 @@ struct GranularCollapse {
   }
 
   /// Whether particle i (of the solver's current order) is a grain.
-  [[nodiscard]] static auto grains(const Solver& solver) {
-    const auto& kind = solver.particles().get<field::ParticleKind>();
+  [[nodiscard]] static auto grains(const auto& solver) {
+    const auto& kind = solver.particles().template get<field::ParticleKind>();
     return [&kind](std::size_t i) { return kind[i] == field::Kind::fluid; };
   }
 
   /// Whether particle i is part of the gate.
-  [[nodiscard]] auto gate(const Solver& solver) const {
-    const auto& id = solver.particles().get<field::Id>();
+  [[nodiscard]] auto gate(const auto& solver) const {
+    const auto& id = solver.particles().template get<field::Id>();
     return [&id, count = gate_count()](std::size_t i) { return id[i] < count; };
   }
 
@@ -205,10 +217,10 @@ struct GranularCollapse {
   /// Stops the gate once its lowest particle is a support radius above the column top, out of
   /// reach of every grain; returns whether the gate is at rest. Grains do not rise above h0 in
   /// this collapse; a grain that did would be reported by the test's deposit-height check.
-  bool park_gate(Solver& solver) const {
+  bool park_gate(auto& solver) const {
     auto& p = solver.particles();
-    const auto& x = p.get<field::Position>();
-    auto& v = p.get<field::Velocity>();
+    const auto& x = p.template get<field::Position>();
+    auto& v = p.template get<field::Velocity>();
     const auto in_gate = gate(solver);
     double lowest = std::numeric_limits<double>::infinity();
     bool moving = false;
@@ -225,8 +237,9 @@ struct GranularCollapse {
   }
 
   /// The leading edge of the grains, m from the left wall (rightmost grain + dx/2: l0 at t = 0).
-  [[nodiscard]] double front(const Solver& solver) const {
-    const auto tip = analysis::front(solver.particles().get<field::Position>(), grains(solver), dx);
+  [[nodiscard]] double front(const auto& solver) const {
+    const auto tip =
+        analysis::front(solver.particles().template get<field::Position>(), grains(solver), dx);
     if (!tip) throw std::logic_error("granular_collapse: no grains left");
     return *tip;
   }
@@ -237,20 +250,21 @@ struct GranularCollapse {
   }
 
   /// Top of the grains at each station (NaN where there are none), m above the bed.
-  [[nodiscard]] analysis::Profile bed_profile(const Solver& solver) const {
-    return analysis::top_profile(solver.particles().get<field::Position>(), grains(solver),
+  [[nodiscard]] analysis::Profile bed_profile(const auto& solver) const {
+    return analysis::top_profile(solver.particles().template get<field::Position>(), grains(solver),
                                  stations(), dx, 0.75 * dx);
   }
 
   /// Kinetic energy of the grains, J per metre of flume width.
-  [[nodiscard]] static double kinetic_energy(const Solver& solver) {
+  [[nodiscard]] static double kinetic_energy(const auto& solver) {
     const auto& p = solver.particles();
-    return analysis::kinetic_energy(p.get<field::Mass>(), p.get<field::Velocity>(), grains(solver));
+    return analysis::kinetic_energy(p.template get<field::Mass>(),
+                                    p.template get<field::Velocity>(), grains(solver));
   }
 
   /// Mass of the grains, kg per metre of flume width.
-  [[nodiscard]] static double grain_mass(const Solver& solver) {
-    return analysis::total_mass(solver.particles().get<field::Mass>(), grains(solver));
+  [[nodiscard]] static double grain_mass(const auto& solver) {
+    return analysis::total_mass(solver.particles().template get<field::Mass>(), grains(solver));
   }
 };
 

@@ -3,14 +3,17 @@
 // and a l0 high released by lifting a gate. Writes ParaView frames, profiles.csv
 // (t, x, free_surface, bed), front.csv (t, front_m) and summary.json under --out.
 //
-// Measured (one thread, shared 2-core machine, default flags except --dx, t_end = 0.6 s):
-//   --dx 0.00212 (l0/25):  1239 particles,  8900 steps,  17 s; front 0.2140 m at 0.6 s
-//   --dx 0.00106 (l0/50):  3144 particles, 35600 steps, 365 s; front 0.2618 m at 0.6 s
-// The front has not stopped by 0.6 s in either (stop_time_s null) and moves 22% further at
-// the finer spacing: the runout is not converged in dx (see granular_collapse.hpp, "Known
-// limitation"); dx = l0/100 would cost about 16 x the l0/50 run (4 x particles, 4 x steps as
-// the viscous step scales with dx^2). The default dx = l0/50 puts the default column exactly
-// on the lattice (50 x 30 particles).
+// Measured (one thread, shared 2-core machine, default flags except --dx, t_end = 0.6 s;
+// implicit viscous stage, eta_max = 1e4 Pa s):
+//   --dx 0.00212 (l0/25):  1239 particles,  5865 steps, 10 s; front 0.2001 m at 0.6 s
+//   --dx 0.00106 (l0/50):  3144 particles, 11670 steps, 86 s; front 0.2505 m at 0.6 s
+// (explicit with eta_max = 50 Pa s, the former default: 8900 steps, 0.2140 m and 35600 steps,
+// 365 s, 0.2618 m.) The front has not stopped by 0.6 s in either (stop_time_s null) and moves
+// 25% further at the finer spacing: the runout is not converged in dx (see
+// granular_collapse.hpp, "Known limitation": the thin sheet's near-zero SPH pressure, which no
+// viscosity cap cures); dx = l0/100 would cost about 8 x the l0/50 run (4 x particles, 2 x
+// steps at the CFL step). The default dx = l0/50 puts the default column exactly on the
+// lattice (50 x 30 particles).
 // Profiles are written at 0, t*, 2t*, ... (t* = sqrt(h0/g)), at --profile-times and at the
 // final time, each at the first step at or after the time and labelled with it.
 #include <cmath>
@@ -45,12 +48,14 @@ int main(int argc, char** argv) {
     cli.add_option("--gate-speed", setup.gate_speed, "speed at which the gate is lifted [m/s]",
                    silt::app::Range::above(0));
     cli.add_option("--eta-max", setup.eta_max,
-                   "cap on the mu(I) viscosity [Pa s]: larger is closer to a yield stress, "
-                   "with a viscous time step proportional to 1 / eta_max",
+                   "cap on the mu(I) viscosity [Pa s]: larger is closer to a yield stress "
+                   "(with --viscous-stage explicit the time step is proportional to 1 / eta_max)",
                    silt::app::Range::above(0));
     cli.add_option("--sound-speed-factor", setup.sound_speed_factor,
                    "c_0 as a multiple of sqrt(2 g h0), the free-fall speed from the column top",
                    1.0, 100.0);
+    std::string stage = "implicit";
+    silt::app::add_viscous_stage_options(cli, stage, setup.implicit);
     std::vector<double> extra_times;
     cli.add_list("--profile-times", extra_times,
                  "extra times for profiles.csv [s], comma-separated, in [0, t-end] (besides 0, "
@@ -72,48 +77,51 @@ int main(int argc, char** argv) {
       case_times.push_back(k * setup.time_scale());
     silt::app::ProfileRecorder profiles(case_times, extra_times, options.t_end);
 
-    auto solver = setup.make_solver();
-    const double initial_mass = setup.grain_mass(solver);
-    // The lattice column is l0 and h0 rounded to whole spacings: measure from what was built.
-    const double initial_front = setup.front(solver);
-    silt::app::SeriesRecorder front_csv("front.csv", {"front_m"}, silt::app::front_interval);
-    double front = 0;
-    silt::analysis::RestDetector rest(0.01);
-    bool gate_parked = false;
-    const auto report = silt::app::run(solver, options, [&](auto& s) {
-      if (!gate_parked) gate_parked = setup.park_gate(s);
-      const double t = s.time();
-      rest.update(t, setup.kinetic_energy(s));
-      front = setup.front(s);
-      if (front_csv.due(t)) front_csv.add(t, {front});
-      profiles.sample(t, s.last_time_step(),
-                      [&](double label) { profiles.add(label, setup.bed_profile(s)); });
-    });
-    const auto final_bed = setup.bed_profile(solver);
-    profiles.add(solver.time(), final_bed);
+    const auto simulate = [&](auto solver) {
+      const double initial_mass = setup.grain_mass(solver);
+      // The lattice column is l0 and h0 rounded to whole spacings: measure from what was built.
+      const double initial_front = setup.front(solver);
+      silt::app::SeriesRecorder front_csv("front.csv", {"front_m"}, silt::app::front_interval);
+      double front = 0;
+      silt::analysis::RestDetector rest(0.01);
+      bool gate_parked = false;
+      const auto report = silt::app::run(solver, options, [&](auto& s) {
+        if (!gate_parked) gate_parked = setup.park_gate(s);
+        const double t = s.time();
+        rest.update(t, setup.kinetic_energy(s));
+        front = setup.front(s);
+        if (front_csv.due(t)) front_csv.add(t, {front});
+        profiles.sample(t, s.last_time_step(),
+                        [&](double label) { profiles.add(label, setup.bed_profile(s)); });
+      });
+      const auto final_bed = setup.bed_profile(solver);
+      profiles.add(solver.time(), final_bed);
 
-    front_csv.write(options.out);
-    profiles.write(options.out);
-    const double final_mass = setup.grain_mass(solver);
-    auto json = silt::app::summary("granular_collapse", solver, options, report);
-    const auto stop = rest.stop_time();
-    json.set("initial_length_m", setup.column_length)
-        .set("initial_height_m", setup.column_height())
-        .set("aspect_ratio", setup.aspect_ratio)
-        .set("gate_speed_m_per_s", setup.gate_speed)
-        .set("eta_max_pa_s", setup.eta_max)
-        .set("bulk_density_kg_per_m3", setup.bulk_density())
-        .set("time_scale_s", setup.time_scale())
-        .set("runout_m", front)
-        .set("initial_front_m", initial_front)
-        .set("normalised_runout", (front - initial_front) / initial_front)
-        .set("final_height_m", final_bed.max().value_or(0.0))
-        .set("stop_time_s", stop ? *stop : std::numeric_limits<double>::quiet_NaN())
-        .set("peak_kinetic_energy_j_per_m", rest.peak())
-        .set("mass_change", final_mass / initial_mass - 1);
-    silt::app::write_summary(options, json);
-    if (front > setup.flume_length() - 2 * setup.dx)
-      std::cerr << "granular_collapse: warning: the grains reached the end of the flume\n";
-    return 0;
+      front_csv.write(options.out);
+      profiles.write(options.out);
+      const double final_mass = setup.grain_mass(solver);
+      auto json = silt::app::summary("granular_collapse", solver, options, report);
+      const auto stop = rest.stop_time();
+      json.set("initial_length_m", setup.column_length)
+          .set("initial_height_m", setup.column_height())
+          .set("aspect_ratio", setup.aspect_ratio)
+          .set("gate_speed_m_per_s", setup.gate_speed)
+          .set("eta_max_pa_s", setup.eta_max)
+          .set("bulk_density_kg_per_m3", setup.bulk_density())
+          .set("time_scale_s", setup.time_scale())
+          .set("runout_m", front)
+          .set("initial_front_m", initial_front)
+          .set("normalised_runout", (front - initial_front) / initial_front)
+          .set("final_height_m", final_bed.max().value_or(0.0))
+          .set("stop_time_s", stop ? *stop : std::numeric_limits<double>::quiet_NaN())
+          .set("peak_kinetic_energy_j_per_m", rest.peak())
+          .set("mass_change", final_mass / initial_mass - 1);
+      silt::app::write_summary(options, json);
+      if (front > setup.flume_length() - 2 * setup.dx)
+        std::cerr << "granular_collapse: warning: the grains reached the end of the flume\n";
+      return 0;
+    };
+    if (stage == "implicit") return simulate(setup.make_solver<silt::viscous_stage::Implicit>());
+    return simulate(setup.make_solver<silt::viscous_stage::Explicit>());
   });
 }

@@ -44,11 +44,12 @@ using silt::examples::MovableBedDamBreak;
 /// The profile times: 0 and the paper's, s (Spinewine 2005 measured at these; Table 1).
 constexpr double case_profile_times[] = {0.0, 0.25, 0.5, 0.75, 1.0};
 
-/// Runs the dam break with effective-pressure model EffectivePressure; writes every output.
-template <class EffectivePressure>
+/// Runs the dam break with effective-pressure model EffectivePressure and viscous stage Stage;
+/// writes every output.
+template <class EffectivePressure, class Stage>
 int simulate(const MovableBedDamBreak& setup, const silt::app::RunOptions& options,
              const std::string& model, silt::app::ProfileRecorder& profiles) {
-  auto solver = setup.make_solver<EffectivePressure>();
+  auto solver = setup.make_solver<EffectivePressure, Stage>();
   const double initial_mass = setup.fluid_mass(solver);
   const double initial_sediment = setup.sediment_mass(solver);
   silt::app::SeriesRecorder front_csv("front.csv", {"front_m"}, silt::app::front_interval);
@@ -109,12 +110,14 @@ int main(int argc, char** argv) {
                    {std::string(silt::examples::terzaghi_name),
                     std::string(silt::examples::fourtakas_rogers_name)});
     cli.add_option("--eta-max", setup.eta_max,
-                   "cap on the mu(I) viscosity [Pa s]: larger holds the bed below yield "
-                   "better, with a viscous time step proportional to 1 / eta_max",
+                   "cap on the mu(I) viscosity [Pa s]: larger holds the bed below yield better "
+                   "(with --viscous-stage explicit the time step is proportional to 1 / eta_max)",
                    silt::app::Range::above(0));
     cli.add_option("--sound-speed-factor", setup.sound_speed_factor,
                    "c_0 of both phases as a multiple of sqrt(g H), H = 0.45 m the total depth", 1.0,
                    100.0);
+    std::string stage = "implicit";
+    silt::app::add_viscous_stage_options(cli, stage, setup.implicit);
     std::vector<double> extra_times;
     cli.add_list("--profile-times", extra_times,
                  "extra times for profiles.csv [s], comma-separated, in [0, t-end] (besides "
@@ -129,8 +132,15 @@ int main(int argc, char** argv) {
     setup.validate();  // before any output folder exists
     silt::app::set_thread_count(options.threads);
 
-    if (model == silt::examples::terzaghi_name)
-      return simulate<silt::effective_pressure::TerzaghiColumn>(setup, options, model, profiles);
-    return simulate<silt::effective_pressure::FourtakasRogers>(setup, options, model, profiles);
+    using silt::effective_pressure::FourtakasRogers;
+    using silt::effective_pressure::TerzaghiColumn;
+    using silt::viscous_stage::Explicit;
+    using silt::viscous_stage::Implicit;
+    const bool terzaghi = model == silt::examples::terzaghi_name;
+    if (stage == "implicit")
+      return terzaghi ? simulate<TerzaghiColumn, Implicit>(setup, options, model, profiles)
+                      : simulate<FourtakasRogers, Implicit>(setup, options, model, profiles);
+    return terzaghi ? simulate<TerzaghiColumn, Explicit>(setup, options, model, profiles)
+                    : simulate<FourtakasRogers, Explicit>(setup, options, model, profiles);
   });
 }

@@ -51,10 +51,11 @@ namespace silt::examples {
 /// water's, so that the only unbalanced force at t = 0 is the reservoir's face at the gate.
 struct MovableBedDamBreak {
   using Phases = phase::WaterSediment<rheology::MuI>;
-  /// The example's composition with a given effective-pressure model.
-  template <class EffectivePressure>
-  using SolverWith =
-      silt::Solver<2, Phases, EffectivePressure, boundary::DynamicNoSlip, diffusion::DeltaSph>;
+  /// The example's composition with a given effective-pressure model and viscous stage (by
+  /// default implicit, so that eta_max costs no time step).
+  template <class EffectivePressure, class Stage = viscous_stage::Implicit>
+  using SolverWith = silt::Solver<2, Phases, EffectivePressure, boundary::DynamicNoSlip,
+                                  diffusion::DeltaSph, Stage>;
   using TerzaghiSolver = SolverWith<effective_pressure::TerzaghiColumn>;
   using FourtakasRogersSolver = SolverWith<effective_pressure::FourtakasRogers>;
   using Kernel = TerzaghiSolver::Kernel;
@@ -71,16 +72,18 @@ struct MovableBedDamBreak {
   double water_kinematic_viscosity = 1.0e-6;  ///< nu, m^2/s
   /// Cap on the mu(I) viscosity, Pa s. A grain under a shear stress tau below its yield stress
   /// mu_s p creeps at |gamma_dot| = tau / eta_max, so eta_max sets how well the bed that should
-  /// stay put does; the viscous step 0.125 h^2 rho_sat / eta_max takes over from the acoustic
-  /// one (mean 1.6e-4 s at dx = 0.01) above about 500 Pa s at dx = 0.01 and 300 Pa s at
-  /// dx = 0.005. 200 Pa s costs no step at either. Measured at dx = 0.025, Terzaghi, R_x of
-  /// the bed against the 200 Pa s run at 0.25, 0.5, 0.75, 1 s: 0.0020, 0.014, 0.036, 0.041 for
-  /// 50 Pa s and 0.0005, 0.0032, 0.010, 0.020 for 1000 Pa s (free surface: at most 0.0026 and
-  /// 0.0018), for 2362, 2427 and 2444 steps: the profiles still move with eta_max, by less
-  /// from 200 to 1000 than from 50 to 200, and 1000 Pa s would cost 1.7x the steps at 0.01.
-  double eta_max = 200.0;
+  /// stay put does. With the default implicit viscous stage it costs no time step (the CFL step,
+  /// mean 1.6e-4 s at dx = 0.01, for any eta_max); with --viscous-stage explicit the step
+  /// 0.125 h^2 rho_sat / eta_max takes over from the acoustic one above about 500 Pa s at
+  /// dx = 0.01. Measured (explicit, dx = 0.025, Terzaghi), R_x of the bed against the 200 Pa s
+  /// run at 0.25, 0.5, 0.75, 1 s: 0.0020, 0.014, 0.036, 0.041 for 50 Pa s and 0.0005, 0.0032,
+  /// 0.010, 0.020 for 1000 Pa s: the profiles still move with eta_max below 1000 Pa s, hence
+  /// the implicit default with 1e4 Pa s (docs/validation.md).
+  double eta_max = 1.0e4;
 
   // Numerics.
+  /// CG settings of the implicit viscous stage (viscous_stage::Implicit, the default).
+  viscous_stage::Implicit implicit{};
   double dx = 0.01;                  ///< particle spacing, m (the paper's resolution)
   double sound_speed_factor = 10.0;  ///< c_0 / sqrt(g H), H = bed_thickness + water_depth
   double smoothing_ratio = 2.0;      ///< h / dx
@@ -132,6 +135,7 @@ struct MovableBedDamBreak {
   /// reproduces it (Scene rounds a block to whole spacings): dx = 0.05, 0.025, 0.0125, 0.01,
   /// 0.005, ... with the defaults; and the bed must be at least 2 particles thick.
   void validate() const {
+    implicit.validate();
     require_positive("flume_length", flume_length);
     require_positive("bed_thickness", bed_thickness);
     require_positive("water_depth", water_depth);
@@ -172,13 +176,15 @@ struct MovableBedDamBreak {
     return s;
   }
 
-  /// A solver with effective-pressure model EffectivePressure, at rest at t = 0.
-  template <class EffectivePressure>
-  [[nodiscard]] SolverWith<EffectivePressure> make_solver() const {
+  /// A solver with effective-pressure model EffectivePressure and viscous stage Stage, at rest
+  /// at t = 0.
+  template <class EffectivePressure, class Stage = viscous_stage::Implicit>
+  [[nodiscard]] SolverWith<EffectivePressure, Stage> make_solver() const {
     SolverConfig<2> config;
     config.particle_spacing = dx;
     config.smoothing_ratio = smoothing_ratio;
-    SolverWith<EffectivePressure> solver(config, scene(), phases());
+    SolverWith<EffectivePressure, Stage> solver(config, scene(), phases(),
+                                                viscous_stage::settings<Stage>(implicit));
     solver.initialise_at_rest();
     return solver;
   }

@@ -38,3 +38,5 @@
 #include <silt/viscosity/laminar.hpp>
 #include <silt/viscosity/rheological.hpp>
 #include <silt/viscosity/stress_divergence.hpp>
+#include <silt/viscous_stage/explicit.hpp>
+#include <silt/viscous_stage/implicit.hpp>

@@ -31,11 +31,11 @@ struct BedResult {
   double surface_spread = 0;    // max - min of the column tops of the bed, m
 };
 
-template <class EffectivePressure>
-BedResult run_bed(double duration) {
+template <class EffectivePressure, class Stage = silt::viscous_stage::Explicit>
+BedResult run_bed(double duration, double eta_max = 50) {
   using Phases = silt::phase::WaterSediment<silt::rheology::MuI>;
   using Solver = silt::Solver<2, Phases, EffectivePressure, silt::boundary::DynamicNoSlip,
-                              silt::diffusion::DeltaSph>;
+                              silt::diffusion::DeltaSph, Stage>;
   silt::Scene<2> scene(dx);
   scene.add_fluid_block({{0, 0}, {width, bed}}, silt::phase::sediment);
   scene.add_fluid_block({{0, bed}, {width, bed + water}}, silt::phase::water);
@@ -45,7 +45,7 @@ BedResult run_bed(double duration) {
   scene.add_tank({{0, 0}, {width, bed + water}}, layers);
 
   Phases phases;
-  phases.sediment_rheology = silt::rheology::materials::spinewine_sand(50);  // NOTES.md
+  phases.sediment_rheology = silt::rheology::materials::spinewine_sand(eta_max);  // NOTES.md
   phases.water_eos.speed_of_sound = phases.sediment_eos.speed_of_sound =
       20 * std::sqrt(g * (bed + water));  // WCSPH error O(g H / c_0^2), as in the hydrostatic test
   phases.sediment_eos.reference_density = rho_sat;
@@ -136,6 +136,20 @@ TEST_CASE("Fourtakas-Rogers effective pressure of a bed at rest follows its form
   std::printf("Fourtakas-Rogers bed: own error %.4f, Terzaghi error %.4f, displacement %.4f dx\n",
               r.model_error, r.terzaghi_error, r.max_displacement / dx);
   CHECK(r.model_error < 0.05);
+  CHECK(r.max_displacement < dx / 4);
+  CHECK(r.surface_spread < dx / 2);
+}
+
+// Issue 7: the same bed with the implicit viscous stage and eta_max = 1e4 Pa s (two phases, the
+// water's viscosity through the Owen mixture law across the interface) at the CFL step: the
+// effective pressure is as accurate and the grains hold better.
+TEST_CASE("A bed at rest under water holds with implicit viscosity and eta_max = 1e4 Pa s",
+          "[sediment][physics][viscous_stage]") {
+  const BedResult r =
+      run_bed<silt::effective_pressure::TerzaghiColumn, silt::viscous_stage::Implicit>(2.0, 1e4);
+  std::printf("Terzaghi bed, implicit: error %.4f, displacement %.4f dx, spread %.4f dx\n",
+              r.terzaghi_error, r.max_displacement / dx, r.surface_spread / dx);
+  CHECK(r.terzaghi_error < 0.05);
   CHECK(r.max_displacement < dx / 4);
   CHECK(r.surface_spread < dx / 2);
 }

@@ -58,17 +58,19 @@ double radians(double angle_deg) { return angle_deg * std::numbers::pi / 180; }
 double degrees(double angle_rad) { return angle_rad * 180 / std::numbers::pi; }
 
 using Viscosity = silt::viscosity::Rheological<silt::rheology::MuI>;
-using Solver = silt::Solver<2, Viscosity, silt::boundary::DynamicNoSlip>;
+template <class Stage>
+using HeapSolver = silt::Solver<2, Viscosity, silt::boundary::DynamicNoSlip, Stage>;
 
 // Lajeunesse et al. (2005) glass beads (NOTES.md); static_friction_deg is atan(mu_s).
-silt::rheology::MuI glass_beads(double static_friction_deg, double dynamic_friction_deg) {
+silt::rheology::MuI glass_beads(double static_friction_deg, double dynamic_friction_deg,
+                                double cap) {
   silt::rheology::MuI mu_i;
   mu_i.mu_s = std::tan(radians(static_friction_deg));
   mu_i.mu_2 = std::tan(radians(dynamic_friction_deg));
   mu_i.inertial_number_scale = 0.279;
   mu_i.grain_diameter = 1.15e-3;
   mu_i.grain_density = 2500;
-  mu_i.eta_max = eta_max;
+  mu_i.eta_max = cap;
   return mu_i;
 }
 
@@ -78,16 +80,17 @@ struct HeapResult {
   double max_displacement = 0;                  // of any grain, start to end, m
   double final_max_speed = 0;                   // m/s
   double floor_margin = 0;  // distance of the outermost grain from the floor's end, m
+  double mean_step = 0;     // s
 };
 
 // Slope (deg) of the symmetric triangle with the grains' cross-section area A = N dx^2 and the
 // median of their |x|: the mass within |x| < s of a triangle of half-width L is
 // 1 - (1 - s/L)^2, so L = s_median / (1 - 1/sqrt 2) and tan(slope) = A / L^2. The grains are
 // spread uniformly over bins of width dx in |x| (two lattice columns each) to read the median.
-double equivalent_slope(const Solver& solver) {
+double equivalent_slope(const auto& solver) {
   const auto& p = solver.particles();
-  const auto& x = p.get<silt::field::Position>();
-  const auto& kind = p.get<silt::field::ParticleKind>();
+  const auto& x = p.template get<silt::field::Position>();
+  const auto& kind = p.template get<silt::field::ParticleKind>();
   std::map<long, double> bins;
   double count = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -107,19 +110,22 @@ double equivalent_slope(const Solver& solver) {
   return degrees(std::atan(count * dx * dx / (half_width * half_width)));
 }
 
-double top_of_grains(const Solver& solver) {
+double top_of_grains(const auto& solver) {
   const auto& p = solver.particles();
-  const auto& x = p.get<silt::field::Position>();
-  const auto& kind = p.get<silt::field::ParticleKind>();
+  const auto& x = p.template get<silt::field::Position>();
+  const auto& kind = p.template get<silt::field::ParticleKind>();
   double top = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (kind[i] == silt::field::Kind::fluid) top = std::max(top, static_cast<double>(x[i][1]));
   return top + dx / 2;
 }
 
-// A heap of `slope_deg` slopes and height H centred on x = 0, run for `duration`.
-HeapResult run_heap(double slope_deg, double static_friction_deg = repose_deg,
+// A heap of `slope_deg` slopes and height H centred on x = 0, run for `duration` with viscous
+// stage Stage and viscosity cap `cap`.
+template <class Stage = silt::viscous_stage::Explicit>
+HeapResult run_heap(double slope_deg, double cap = eta_max, double static_friction_deg = repose_deg,
                     double dynamic_friction_deg = mu_2_deg) {
+  using Solver = HeapSolver<Stage>;
   const double tan_slope = std::tan(radians(slope_deg));
   const double half_base = height / tan_slope;
   silt::SolverConfig<2> config;
@@ -151,13 +157,13 @@ HeapResult run_heap(double slope_deg, double static_friction_deg = repose_deg,
   tait.reference_density = bulk_density;
   tait.speed_of_sound = 20 * std::sqrt(g * height);
   Solver solver(config, scene, tait,
-                Viscosity{glass_beads(static_friction_deg, dynamic_friction_deg)});
+                Viscosity{glass_beads(static_friction_deg, dynamic_friction_deg, cap)});
 
   // Lithostatic start, per column: p = rho g (column top - z), carried on into the floor below
   // the column; the bare floor starts at rest density.
   auto& particles = solver.particles();
-  const auto& x = particles.get<silt::field::Position>();
-  auto& rho = particles.get<silt::field::Density>();
+  const auto& x = particles.template get<silt::field::Position>();
+  auto& rho = particles.template get<silt::field::Density>();
   const auto& eos = solver.equation_of_state();
   const double rest_pressure = eos.pressure(bulk_density);
   for (std::size_t i = 0; i < particles.size(); ++i) {
@@ -166,8 +172,8 @@ HeapResult run_heap(double slope_deg, double static_friction_deg = repose_deg,
     rho[i] = eos.density(bulk_density * g * depth + rest_pressure);
   }
 
-  const auto& id = particles.get<silt::field::Id>();
-  const auto& kind = particles.get<silt::field::ParticleKind>();
+  const auto& id = particles.template get<silt::field::Id>();
+  const auto& kind = particles.template get<silt::field::ParticleKind>();
   std::vector<silt::Vec<2, double>> start(particles.size());
   for (std::size_t i = 0; i < particles.size(); ++i) start[id[i]] = x[i];
 
@@ -175,9 +181,10 @@ HeapResult run_heap(double slope_deg, double static_friction_deg = repose_deg,
   result.initial_height = top_of_grains(solver);
   result.initial_slope = equivalent_slope(solver);
   while (solver.time() < duration) solver.step();
+  result.mean_step = solver.time() / static_cast<double>(solver.steps());
   result.final_height = top_of_grains(solver);
   result.final_slope = equivalent_slope(solver);
-  const auto& v = particles.get<silt::field::Velocity>();
+  const auto& v = particles.template get<silt::field::Velocity>();
   result.floor_margin = floor_end;
   for (std::size_t i = 0; i < particles.size(); ++i) {
     if (kind[i] != silt::field::Kind::fluid) continue;
@@ -216,4 +223,25 @@ TEST_CASE("Granular heap steeper than atan(mu_2) flows and relaxes", "[sediment]
   CHECK(r.final_slope > 0.5 * repose_deg);
   CHECK(r.final_slope < repose_deg + 2.0);
   CHECK(r.floor_margin > 0);
+}
+
+// Issue 7: with the implicit viscous stage the cap can be raised to 1e6 Pa s at the CFL step
+// (the explicit viscous bound would be 0.125 h^2 rho / eta_max = 3e-7 s, about 3.4 million steps
+// for the second), and the heap below its repose angle then holds far better than with the
+// explicit cap of 1e4 Pa s above. Tolerances: no grain moves more than dx / 20, the apex sinks
+// less than 0.5% of H, the slope changes by less than 0.2 deg, the mean step exceeds 100 x the
+// explicit viscous bound.
+TEST_CASE("Granular heap below the repose angle stays at rest with implicit viscosity",
+          "[sediment][physics][viscous_stage]") {
+  constexpr double cap = 1e6;
+  const HeapResult r = run_heap<silt::viscous_stage::Implicit>(15.0, cap);
+  report(r);
+  const double explicit_bound = 0.125 * (2 * dx) * (2 * dx) * bulk_density / cap;
+  UNSCOPED_INFO("mean step " << r.mean_step << " s, " << r.mean_step / explicit_bound
+                             << " x the explicit viscous bound");
+  CHECK(r.max_displacement < 0.05 * dx);
+  CHECK(r.initial_height - r.final_height < 0.005 * height);
+  CHECK(r.final_max_speed < 0.01 * std::sqrt(g * height));
+  CHECK(std::abs(r.final_slope - r.initial_slope) < 0.2);
+  CHECK(r.mean_step > 100 * explicit_bound);
 }

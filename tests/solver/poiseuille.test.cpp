@@ -8,7 +8,6 @@
 // the start-up and at steady state.
 #include <catch2/catch.hpp>
 #include <cmath>
-#include <numbers>
 #include <silt/silt.hpp>
 #include <vector>
 
@@ -19,15 +18,7 @@ namespace {
 constexpr double plate_gap = 1e-3, nu = 1e-6, body_force = 1e-4;
 
 double poiseuille_velocity(double y, double t) {
-  const double pi = std::numbers::pi;
-  double v = body_force / (2 * nu) * y * (plate_gap - y);
-  for (int n = 0; n < 100; ++n) {
-    const double k = 2 * n + 1;
-    v -= 4 * body_force * plate_gap * plate_gap / (nu * pi * pi * pi * k * k * k) *
-         std::sin(k * pi * y / plate_gap) *
-         std::exp(-k * k * pi * pi * nu * t / (plate_gap * plate_gap));
-  }
-  return v;
+  return silt::test::Channel{plate_gap, body_force}.poiseuille_velocity(y, t, nu);
 }
 
 template <class... Policies>

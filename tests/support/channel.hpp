@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cmath>
+#include <numbers>
 #include <silt/silt.hpp>
 
 namespace silt::test {
@@ -36,6 +37,20 @@ struct Channel {
     s.add_boundary_block({{0, -layers() * dx}, {width(), 0}});
     s.add_boundary_block({{0, gap}, {width(), gap + layers() * dx}});
     return s;
+  }
+
+  /// Start-up Poiseuille flow of kinematic viscosity nu at height y, time t (Morris et al. 1997):
+  ///   v = F/(2 nu) y (L - y) - sum_n 4 F L^2 / (nu pi^3 (2n+1)^3) sin((2n+1) pi y / L)
+  ///       exp(-(2n+1)^2 pi^2 nu t / L^2).
+  [[nodiscard]] double poiseuille_velocity(double y, double t, double nu) const {
+    const double pi = std::numbers::pi;
+    double v = body_force / (2 * nu) * y * (gap - y);
+    for (int n = 0; n < 100; ++n) {
+      const double k = 2 * n + 1;
+      v -= 4 * body_force * gap * gap / (nu * pi * pi * pi * k * k * k) *
+           std::sin(k * pi * y / gap) * std::exp(-k * k * pi * pi * nu * t / (gap * gap));
+    }
+    return v;
   }
 
   /// Relative L2 error of the fluid particles' v_x against exact(y).

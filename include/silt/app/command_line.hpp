@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <silt/viscous_stage/implicit.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -399,6 +400,18 @@ inline void set_thread_count(int threads) {
 #ifdef _OPENMP
   omp_set_num_threads(threads);
 #endif
+}
+
+/// The viscous-stage flags of the examples: --viscous-stage implicit|explicit into `stage`
+/// (default as given) and --viscous-tolerance into implicit.tolerance.
+inline void add_viscous_stage_options(CommandLine& cli, std::string& stage,
+                                      viscous_stage::Implicit& implicit) {
+  cli.add_choice("--viscous-stage", stage,
+                 "viscous term solved implicitly (conjugate gradient; no viscous time-step "
+                 "bound) or explicitly (time step <= 0.125 h^2 rho / eta_max)",
+                 {"implicit", "explicit"});
+  cli.add_option("--viscous-tolerance", implicit.tolerance,
+                 "relative residual at which the implicit viscous solve stops", 1e-14, 0.1);
 }
 
 }  // namespace silt::app

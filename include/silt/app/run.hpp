@@ -128,6 +128,18 @@ template <class Solver>
       .set("bytes_per_particle", solver.bytes_per_particle())
       .set("smoothing_ratio", solver.config().smoothing_ratio)
       .set("state_hash", hex(report.state_hash));
+  if constexpr (Solver::implicit_viscosity) {
+    const auto& solves = solver.viscous_solves();
+    json.set("viscous_stage", "implicit")
+        .set("viscous_tolerance", solver.viscous_stage().tolerance)
+        .set("viscous_solves", solves.solves)
+        .set("viscous_iterations_mean", solves.solves > 0 ? static_cast<double>(solves.iterations) /
+                                                                static_cast<double>(solves.solves)
+                                                          : 0.0)
+        .set("viscous_iterations_max", solves.max_iterations);
+  } else {
+    json.set("viscous_stage", "explicit");
+  }
   return json;
 }
 

@@ -17,5 +17,6 @@ struct integrator {};          ///< Time integration scheme.
 struct rheology {};            ///< Apparent viscosity eta(|gamma_dot|, p) of one material.
 struct phases {};              ///< Materials in the flow: one fluid, or water and sediment.
 struct effective_pressure {};  ///< Pressure that drives the sediment rheology.
+struct viscous_stage {};       ///< How the viscous term is integrated: explicit or implicit.
 
 }  // namespace silt::family

@@ -181,6 +181,14 @@ struct ViscousStress {
   static constexpr bool output = true;
   static constexpr bool transient = true;
 };
+/// Viscous acceleration of the last implicit viscous solve, m/s^2 (its warm start at the next).
+struct ViscousAcceleration {
+  template <int Dim, class Scalar>
+  using type = Vec<Dim, Scalar>;
+  static constexpr const char* name = "viscous_acceleration";
+  static constexpr bool output = true;
+  static constexpr bool transient = false;
+};
 /// Sub-particle-scale stress tensor divided by density, tau / rho (SPS turbulence).
 struct SpsStress {
   template <int Dim, class Scalar>

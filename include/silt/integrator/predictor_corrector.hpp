@@ -15,7 +15,9 @@ namespace silt::integrator {
 ///   predictor  phi^{n+1/2} = phi^n + dt/2 F^n,
 ///   corrector  phi^{n+1/2} = phi^n + dt/2 F^{n+1/2},
 ///   final      phi^{n+1}   = 2 phi^{n+1/2} - phi^n.
-/// The step dt comes from the rates at t^n. Two force evaluations per step.
+/// The step dt comes from the rates at t^n. Two force evaluations per step. Positions advance
+/// with the mean of the start and end velocities; an implicit viscous stage (Solver::
+/// solve_viscosity) acts on each stage's velocity before they do.
 struct PredictorCorrector {
   using family = silt::family::integrator;
   using fields = detail::TypeList<field::PositionStart, field::VelocityStart, field::DensityStart>;
@@ -42,20 +44,24 @@ struct PredictorCorrector {
       x0[i] = x[i];
       v0[i] = v[i];
       rho0[i] = rho[i];
-      x[i] = x0[i] + half * v0[i];
       v[i] = v0[i] + half * a[i];
       rho[i] = rho0[i] + half * drho[i];
     }
+    system.solve_viscosity(half);  // an implicit viscous stage, before positions move
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) x[i] = x0[i] + half * v0[i];
     system.end_stage();
 
     system.evaluate_rates();
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      const auto v_half = (v0[i] + half * a[i]).eval();
-      x[i] = x0[i] + dt * v_half;  // = 2 x^{n+1/2} - x^n
       v[i] = v0[i] + dt * a[i];
       rho[i] = rho0[i] + dt * drho[i];
     }
+    system.solve_viscosity(dt);
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      x[i] = x0[i] + half * (v0[i] + v[i]);  // = 2 x^{n+1/2} - x^n, x^{n+1/2} with the mean v
     system.end_stage();
     return dt;
   }

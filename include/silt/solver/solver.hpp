@@ -31,6 +31,7 @@
 #include <silt/turbulence/none.hpp>
 #include <silt/viscosity/artificial.hpp>
 #include <silt/viscosity/concept.hpp>
+#include <silt/viscous_stage/conjugate_gradient.hpp>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -54,6 +55,7 @@ namespace silt {
 /// | boundary          | boundary::Dynamic                | boundary::Repulsive               |
 /// | density_diffusion | diffusion::None                  | diffusion::DeltaSph               |
 /// | integrator        | integrator::PredictorCorrector   | integrator::Symplectic            |
+/// | viscous_stage     | viscous_stage::Explicit          | viscous_stage::Implicit           |
 ///
 /// The particle arrays are exactly the core fields plus those the chosen policies declare, and
 /// optional passes (the velocity-gradient pass of SPS, the diffusion term) are compiled in only
@@ -77,11 +79,14 @@ class Solver {
   using Integrator = typename composition::integrator;
   using Phases = typename composition::phases;
   using EffectivePressure = typename composition::effective_pressure;
+  using ViscousStage = typename composition::viscous_stage;
   using Particles = ParticleSet<Dim, Scalar, typename composition::field_list>;
   using VecType = Vec<Dim, Scalar>;
   static constexpr int dimension = Dim;
   /// Whether particles belong to several materials (a phase policy such as WaterSediment).
   static constexpr bool multiphase = composition::multiphase;
+  /// Whether the viscous term is solved implicitly (viscous_stage::Implicit).
+  static constexpr bool implicit_viscosity = ViscousStage::implicit;
 
   /// Whether this composition stores particle field Tag.
   template <class Tag>
@@ -109,6 +114,7 @@ class Solver {
     integrator_.validate();
     phases_.validate();
     effective_.validate();
+    viscous_stage_.validate();
     load(scene);
     rebuild_neighbours();
     check_overlaps();
@@ -127,11 +133,13 @@ class Solver {
   Scalar step() {
     rebuild_neighbours();
     const double start_time = time_;
-    const Scalar dt = integrator_.advance(*this);
-    time_ += static_cast<double>(dt);
-    ++steps_;
-    last_dt_ = dt;
+    const std::size_t start_steps = steps_;
+    Scalar dt = 0;
     try {
+      dt = integrator_.advance(*this);  // an implicit viscous solve may fail inside
+      time_ += static_cast<double>(dt);
+      ++steps_;
+      last_dt_ = dt;
       detail::check_finite_state(particles_, steps_, time_);
       if (!(static_cast<double>(dt) >= config_.min_time_step)) {
         std::ostringstream message;
@@ -143,7 +151,7 @@ class Solver {
       if constexpr (restores_last_good_state) {
         integrator_.restore_start(*this);
         time_ = start_time;
-        --steps_;
+        steps_ = start_steps;
         update_pressure();  // the frame of the restored state shows its own pressure
         std::ostringstream message;
         message << error.what() << "; the solver is back at step " << steps_ << ", t = " << time_
@@ -199,6 +207,12 @@ class Solver {
     return config_.fixed_time_step > 0 ? static_cast<Scalar>(config_.fixed_time_step) : dt;
   }
 
+  /// Called by the integrator once a stage has set the velocities from the other forces, before
+  /// positions move: with viscous_stage::Implicit solves the viscous term over `dt` (see
+  /// there); with the default explicit stage does nothing. Throws SimulationError if the solve
+  /// does not converge.
+  void solve_viscosity(Scalar dt);
+
   /// Called by the integrator after each stage's update: periodic wrap, boundary density.
   void end_stage() {
     auto& x = particles_.template get<field::Position>();
@@ -234,6 +248,12 @@ class Solver {
   [[nodiscard]] const Phases& phases() const { return phases_; }
   [[nodiscard]] const EffectivePressure& effective_pressure() const { return effective_; }
   [[nodiscard]] const Viscosity& viscosity() const { return viscosity_; }
+  [[nodiscard]] const ViscousStage& viscous_stage() const { return viscous_stage_; }
+  /// The implicit viscous solves so far (viscous_stage::Implicit only).
+  [[nodiscard]] const auto& viscous_solves() const {
+    static_assert(implicit_viscosity, "viscous_solves(): the viscous stage is explicit");
+    return viscous_system_.statistics;
+  }
   [[nodiscard]] const Boundary& boundary() const { return boundary_; }
   [[nodiscard]] const auto& kernel() const { return kernel_; }
   [[nodiscard]] const auto& neighbour_grid() const { return cells_; }
@@ -270,6 +290,8 @@ class Solver {
       phases_ = given;
     else if constexpr (std::is_same_v<G, EffectivePressure>)
       effective_ = given;
+    else if constexpr (std::is_same_v<G, ViscousStage>)
+      viscous_stage_ = given;
     else if constexpr (requires { viscosity_.rheology; } &&
                        std::is_same_v<G, decltype(viscosity_.rheology)>)
       viscosity_.rheology = given;  // a rheology stands for its Rheological viscosity
@@ -334,6 +356,8 @@ class Solver {
       if constexpr (has_field<field::WallNormal>)
         particles_.template get<field::WallNormal>()[i] = s.normal.template cast<Scalar>();
       if constexpr (multiphase) particles_.template get<field::Phase>()[i] = s.phase;
+      if constexpr (implicit_viscosity)
+        particles_.template get<field::ViscousAcceleration>()[i].setZero();
     }
   }
 
@@ -499,6 +523,33 @@ class Solver {
   /// The pair loop: continuity, pressure, viscosity, turbulence, diffusion, walls, gravity.
   Scalar force_pass();
 
+  /// The viscous acceleration of fluid particle i from neighbour j (pair.i, pair.j): the
+  /// viscosity policy's pair term, or the phase policy's.
+  [[nodiscard]] VecType viscous_pair_acceleration(const Pair<Dim, Scalar>& pair,
+                                                  bool fluid_j) const;
+
+  /// Fills viscous_system_ with M + dt K, its diagonal and the right-hand side M v* + dt K_w v_w
+  /// for the velocities v* now in the particle arrays (viscous_stage::Implicit).
+  void assemble_viscous_system(Scalar dt);
+
+  /// The implicit viscous stage's matrix, right-hand side, CG work vectors and statistics.
+  struct ViscousSystem {
+    std::vector<std::size_t> row_start;  ///< row i's entries: [row_start[i], row_start[i+1])
+    std::vector<Index> column;           ///< neighbour j of each entry (a fluid particle)
+    std::vector<Scalar> weight;          ///< dt w_ij of each entry (the matrix holds -dt w_ij)
+    std::vector<Scalar> diagonal;        ///< m_i + dt sum_j w_ij (1 for boundary rows)
+    std::vector<VecType> rhs;            ///< m_i v*_i + dt sum_walls w_ij v_w (0 for boundary)
+    std::vector<VecType> predicted;      ///< v*, the velocities before the solve
+    viscous_stage::CgWorkspace<Dim, Scalar> work;
+    struct Statistics {
+      std::size_t solves = 0;             ///< CG solves so far
+      std::size_t iterations = 0;         ///< their iterations, in all
+      int max_iterations = 0;             ///< the most any one took
+      viscous_stage::SolveReport last{};  ///< the last solve
+    } statistics;
+  };
+  struct NoViscousSystem {};
+
   SolverConfig<Dim> config_;
   typename Kernel::template Bound<Dim, Scalar> kernel_;
   [[no_unique_address]] Eos eos_{};
@@ -509,6 +560,9 @@ class Solver {
   [[no_unique_address]] Integrator integrator_{};
   [[no_unique_address]] Phases phases_{};
   [[no_unique_address]] EffectivePressure effective_{};
+  [[no_unique_address]] ViscousStage viscous_stage_{};
+  [[no_unique_address]] std::conditional_t<implicit_viscosity, ViscousSystem, NoViscousSystem>
+      viscous_system_{};
   neighbour::CellList<Dim, Scalar> cells_;
   Particles particles_;
   std::vector<Index> order_;

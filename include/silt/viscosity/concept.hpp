@@ -26,6 +26,14 @@ inline constexpr bool stress_form_viscosity_v = requires {
   requires V::stress_form;
 };
 
+/// Whether a viscosity policy's pair term is c_ij v_ij, a scalar coefficient times the pair's
+/// relative velocity (`static constexpr bool linear_in_velocity = true;`, e.g. Laminar and
+/// Rheological): what an implicit viscous stage (viscous_stage::Implicit) needs.
+template <class V>
+inline constexpr bool linear_viscosity_v = requires {
+  requires V::linear_in_velocity;
+} && !stress_form_viscosity_v<V>;
+
 /// A viscosity policy adds a pair term to the momentum equation of particle i:
 /// ```cpp
 /// struct MyViscosity {

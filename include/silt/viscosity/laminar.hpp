@@ -32,6 +32,8 @@ template <class Scalar>
 struct Laminar {
   using family = silt::family::viscosity;
 
+  static constexpr bool linear_in_velocity = true;
+
   double kinematic_viscosity = 1.0e-6;  ///< nu, m^2/s (water at 20 C)
 
   template <int Dim, class Scalar>

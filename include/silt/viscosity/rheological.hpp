@@ -25,6 +25,7 @@ struct Rheological {
   using family = silt::family::viscosity;
   using fields = detail::TypeList<field::StrainRate, field::DynamicViscosity>;
   static constexpr bool per_particle = true;
+  static constexpr bool linear_in_velocity = true;
 
   Rheology rheology{};
 

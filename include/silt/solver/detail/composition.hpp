@@ -19,6 +19,7 @@
 #include <silt/turbulence/none.hpp>
 #include <silt/viscosity/artificial.hpp>
 #include <silt/viscosity/concept.hpp>
+#include <silt/viscous_stage/explicit.hpp>
 #include <type_traits>
 
 namespace silt::detail {
@@ -42,7 +43,7 @@ template <class F>
 inline constexpr bool known_family_v =
     contains_v<F, family::precision, family::kernel, family::equation_of_state, family::viscosity,
                family::turbulence, family::boundary, family::density_diffusion, family::integrator,
-               family::phases, family::effective_pressure>;
+               family::phases, family::effective_pressure, family::viscous_stage>;
 
 template <class F, class... Ps>
 inline constexpr int count_family_v = (0 + ... + (std::is_same_v<family_of_t<Ps>, F> ? 1 : 0));
@@ -75,6 +76,14 @@ concept SwitchablePolicy = std::is_same_v<typename P::family, F> && requires(con
   p.validate();
 };
 
+/// A viscous-stage policy says whether the viscous term is solved implicitly.
+template <class S>
+concept ViscousStagePolicy = std::is_same_v<typename S::family, family::viscous_stage> &&
+    requires(const S& s) {
+  { S::implicit } -> std::convertible_to<bool>;
+  s.validate();
+};
+
 template <class I>
 concept IntegratorPolicy = std::is_same_v<typename I::family, family::integrator> &&
     requires(const I& i) {
@@ -103,6 +112,7 @@ struct Composition {
   using phases = pick_t<family::phases, silt::phase::Single, Ps...>;
   using effective_pressure =
       pick_t<family::effective_pressure, silt::effective_pressure::Total, Ps...>;
+  using viscous_stage = pick_t<family::viscous_stage, silt::viscous_stage::Explicit, Ps...>;
   static constexpr bool multiphase = phases::count > 1;
 
   static_assert(!multiphase || (count_family_v<family::equation_of_state, Ps...> == 0 &&
@@ -132,6 +142,13 @@ struct Composition {
   static_assert(SwitchablePolicy<density_diffusion, family::density_diffusion>,
                 "silt::Solver: the density-diffusion policy needs `static constexpr bool enabled` "
                 "and validate()");
+  static_assert(ViscousStagePolicy<viscous_stage>,
+                "silt::Solver: the viscous-stage policy needs `static constexpr bool implicit` "
+                "and validate()");
+  static_assert(!viscous_stage::implicit || multiphase || linear_viscosity_v<viscosity>,
+                "silt::Solver: an implicit viscous stage needs a viscosity linear in the pair's "
+                "relative velocity: viscosity::Laminar, viscosity::Rheological<R> or a phase "
+                "policy (not Artificial, not StressDivergence)");
   static_assert(IntegratorPolicy<integrator>,
                 "silt::Solver: the integrator policy needs advance(system) and validate()");
 
@@ -143,7 +160,8 @@ struct Composition {
       typename policy_fields<viscosity>::type, typename policy_fields<turbulence>::type,
       typename policy_fields<boundary>::type, typename policy_fields<density_diffusion>::type,
       typename policy_fields<integrator>::type, typename policy_fields<phases>::type,
-      typename policy_fields<effective_pressure>::type>;
+      typename policy_fields<effective_pressure>::type,
+      typename policy_fields<viscous_stage>::type>;
 };
 
 }  // namespace silt::detail

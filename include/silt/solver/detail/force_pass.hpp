@@ -233,18 +233,7 @@ auto Solver<Dim, Policies...>::force_pass() -> Scalar {
         pressure_term = p_term[i] + p_term[j];  // Eq. 6
       }
       acc -= (m[j] * pressure_term) * grad_w;
-      if constexpr (multiphase) {
-        const auto& eta = particles_.template get<field::DynamicViscosity>();
-        acc += phases_.viscous_acceleration(pair, eta[i], fluid_j ? eta[j] : eta[i]);
-      } else if constexpr (stress_form_viscosity_v<Viscosity>) {
-        const auto& tau = particles_.template get<field::ViscousStress>();
-        acc += viscosity_.acceleration(pair, tau[i], tau[j]);
-      } else if constexpr (per_particle_eta) {
-        const auto& eta = particles_.template get<field::DynamicViscosity>();
-        acc += viscosity_.acceleration(pair, eta[i], fluid_j ? eta[j] : eta[i]);
-      } else {
-        acc += viscosity_.acceleration(pair);
-      }
+      if constexpr (!implicit_viscosity) acc += viscous_pair_acceleration(pair, fluid_j);
       if constexpr (Turbulence::enabled) {
         const auto& tau = particles_.template get<field::SpsStress>();
         acc += turbulence_.acceleration(pair, tau[i], tau[j]);
@@ -269,10 +258,30 @@ auto Solver<Dim, Policies...>::force_pass() -> Scalar {
   }
 
   Scalar dt = static_cast<Scalar>(config_.cfl) * std::min(min_dt_force, min_dt_acoustic);
-  const double nu_max = max_kinematic_viscosity();
+  const double nu_max = implicit_viscosity ? 0.0 : max_kinematic_viscosity();
   if (nu_max > 0)
     dt = std::min(dt, static_cast<Scalar>(0.125 * static_cast<double>(h * h) / nu_max));
   return dt;
 }
 
+template <int Dim, class... Policies>
+requires SupportedDim<Dim>
+auto Solver<Dim, Policies...>::viscous_pair_acceleration(const Pair<Dim, Scalar>& pair,
+                                                         bool fluid_j) const -> VecType {
+  if constexpr (multiphase) {
+    const auto& eta = particles_.template get<field::DynamicViscosity>();
+    return phases_.viscous_acceleration(pair, eta[pair.i], fluid_j ? eta[pair.j] : eta[pair.i]);
+  } else if constexpr (stress_form_viscosity_v<Viscosity>) {
+    const auto& tau = particles_.template get<field::ViscousStress>();
+    return viscosity_.acceleration(pair, tau[pair.i], tau[pair.j]);
+  } else if constexpr (per_particle_eta) {
+    const auto& eta = particles_.template get<field::DynamicViscosity>();
+    return viscosity_.acceleration(pair, eta[pair.i], fluid_j ? eta[pair.j] : eta[pair.i]);
+  } else {
+    return viscosity_.acceleration(pair);
+  }
+}
+
 }  // namespace silt
+
+#include <silt/solver/detail/viscous_solve.hpp>
