@@ -374,3 +374,15 @@ TEST_CASE("Results do not depend on the thread count with water and sediment",
       silt::Solver<2, silt::phase::WaterSediment<silt::rheology::MuI>,
                    silt::effective_pressure::TerzaghiColumn, silt::diffusion::DeltaSph>>();
 }
+
+// The implicit viscous stage end to end: the matrix assembly and the CG, whose sums run over
+// fixed blocks of 256 particles (tests/viscous_stage/conjugate_gradient checks those sums
+// directly: solved to its tolerance, CG's result here is insensitive to their last bits).
+TEST_CASE("Results do not depend on the thread count with implicit viscosity",
+          "[solver][composition][openmp][viscous_stage]") {
+  check_thread_independence<
+      silt::Solver<2, silt::phase::WaterSediment<silt::rheology::MuI>,
+                   silt::effective_pressure::TerzaghiColumn, silt::viscous_stage::Implicit>>();
+  check_thread_independence<silt::Solver<2, silt::viscosity::Laminar, silt::viscous_stage::Implicit,
+                                         silt::Precision<float>>>();
+}

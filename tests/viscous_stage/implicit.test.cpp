@@ -145,6 +145,34 @@ TEST_CASE("Implicit and explicit viscosity agree on Bingham Poiseuille flow",
   CHECK(difference < 0.01);
 }
 
+// Picard iterations re-solve with eta from the solved velocity: for the Bingham plug at the
+// explicit bound the lagged eta is already within 1% of them, and each stage then takes
+// 1 + picard_iterations solves.
+TEST_CASE("Picard iterations of the implicit viscous stage", "[viscous_stage][rheology]") {
+  constexpr double force = 1e-4, half_gap = gap / 2, mu_p = 1e-3;
+  const silt::test::Channel channel{gap, force, 10};
+  silt::rheology::Bingham bingham;
+  bingham.yield_stress = rho * force * half_gap / 4;
+  bingham.plastic_viscosity = mu_p;
+  bingham.regularisation_exponent = 1e3 * mu_p / (rho * force * half_gap);
+  bingham.eta_max = 15 * mu_p;
+  using Viscosity = silt::viscosity::Rheological<silt::rheology::Bingham>;
+  using Solver = ChannelSolver<Viscosity, silt::viscous_stage::Implicit>;
+  auto config = channel.config();
+  config.fixed_time_step = 4 * viscous_bound(channel.spacing(), bingham.eta_max / rho);
+  silt::viscous_stage::Implicit picard;
+  picard.picard_iterations = 2;
+  Solver lagged(config, channel.scene(), slow_sound(), Viscosity{bingham});
+  Solver iterated(config, channel.scene(), slow_sound(), Viscosity{bingham}, picard);
+  while (lagged.time() < 0.3) lagged.step();
+  while (iterated.time() < 0.3) iterated.step();
+  const double difference = relative_difference(velocity_by_id(iterated), velocity_by_id(lagged));
+  INFO("Picard against lagged eta: " << difference);
+  CHECK(difference < 0.01);
+  CHECK(iterated.viscous_solves().solves == 3 * 2 * iterated.steps());
+  CHECK(lagged.viscous_solves().solves == 2 * lagged.steps());
+}
+
 TEST_CASE("Implicit viscosity is stable and accurate at 100 times the explicit viscous step",
           "[viscous_stage][physics][stability]") {
   constexpr double nu = 1e-3, force = 0.1;

@@ -20,7 +20,7 @@ namespace silt::detail {
 template <int Dim, class Term>
 [[nodiscard]] Eigen::Array<double, Dim, 1> blocked_sum(std::int64_t n, const Term& term) {
   using Sum = Eigen::Array<double, Dim, 1>;
-  constexpr std::int64_t block = 4096;
+  constexpr std::int64_t block = 256;
   const std::int64_t blocks = (n + block - 1) / block;
   std::vector<Sum> partial(static_cast<std::size_t>(blocks), Sum::Zero());
 #pragma omp parallel for schedule(static)

@@ -1,0 +1,130 @@
+// SPDX-License-Identifier: MIT
+// The conjugate-gradient solver of the implicit viscous stage on a system with a known
+// solution: the 1D Dirichlet Laplacian plus a mass term, (m I + k L) x = b, L = tridiag(-1, 2,
+// -1), solved to 1e-12 and checked against a direct (Thomas) solve to 1e-9 relative (the
+// error is at most the condition number, about 200, times the residual); a solve capped below
+// the iterations it needs reports failure; a zero right-hand side gives zero; and the blocked
+// sums give the same bits on 1 and 2 threads where a plain OpenMP reduction does not.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <silt/viscous_stage/conjugate_gradient.hpp>
+#include <span>
+#include <vector>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+#include "support/skip.hpp"
+
+namespace {
+
+using Vec2 = silt::Vec<2, double>;
+
+struct Laplacian {
+  double mass = 1.0, stiffness = 50.0;
+  std::size_t n = 200;
+
+  [[nodiscard]] std::vector<double> diagonal() const {
+    return std::vector<double>(n, mass + 2 * stiffness);
+  }
+  void apply(std::span<const Vec2> in, std::span<Vec2> out) const {
+    for (std::size_t i = 0; i < n; ++i) {
+      Vec2 sum = (mass + 2 * stiffness) * in[i];
+      if (i > 0) sum -= stiffness * in[i - 1];
+      if (i + 1 < n) sum -= stiffness * in[i + 1];
+      out[i] = sum;
+    }
+  }
+  /// Thomas algorithm for one component.
+  [[nodiscard]] std::vector<double> direct(const std::vector<double>& b) const {
+    std::vector<double> c(n), d(n), x(n);
+    const double a = -stiffness, diag = mass + 2 * stiffness;
+    c[0] = a / diag;
+    d[0] = b[0] / diag;
+    for (std::size_t i = 1; i < n; ++i) {
+      const double denom = diag - a * c[i - 1];
+      c[i] = a / denom;
+      d[i] = (b[i] - a * d[i - 1]) / denom;
+    }
+    x[n - 1] = d[n - 1];
+    for (std::size_t i = n - 1; i-- > 0;) x[i] = d[i] - c[i] * x[i + 1];
+    return x;
+  }
+};
+
+}  // namespace
+
+TEST_CASE("Conjugate gradient solves an SPD system to its tolerance", "[viscous_stage]") {
+  const Laplacian system;
+  const auto diagonal = system.diagonal();
+  std::vector<Vec2> b(system.n), x(system.n, Vec2::Zero());
+  std::vector<double> bx(system.n), by(system.n);
+  for (std::size_t i = 0; i < system.n; ++i) {
+    b[i] = Vec2(std::sin(0.1 * static_cast<double>(i)), 1.0);
+    bx[i] = b[i][0];
+    by[i] = b[i][1];
+  }
+  silt::viscous_stage::CgWorkspace<2, double> work;
+  const auto apply = [&](std::span<const Vec2> in, std::span<Vec2> out) { system.apply(in, out); };
+  const auto report = silt::viscous_stage::conjugate_gradient<2, double>(
+      apply, std::span<const double>(diagonal), std::span<const Vec2>(b), std::span<Vec2>(x), 1e-12,
+      1000, work);
+  INFO(report.iterations << " iterations, residual " << report.residual);
+  CHECK(report.converged);
+  CHECK(report.residual <= 1e-12);
+  CHECK(report.iterations > 1);
+  const auto exact_x = system.direct(bx), exact_y = system.direct(by);
+  double error = 0, norm = 0;
+  for (std::size_t i = 0; i < system.n; ++i) {
+    error += std::pow(x[i][0] - exact_x[i], 2) + std::pow(x[i][1] - exact_y[i], 2);
+    norm += exact_x[i] * exact_x[i] + exact_y[i] * exact_y[i];
+  }
+  CHECK(std::sqrt(error / norm) < 1e-9);
+
+  std::vector<Vec2> starved(system.n, Vec2::Zero());
+  const auto failed = silt::viscous_stage::conjugate_gradient<2, double>(
+      apply, std::span<const double>(diagonal), std::span<const Vec2>(b), std::span<Vec2>(starved),
+      1e-12, 3, work);
+  CHECK_FALSE(failed.converged);
+  CHECK(failed.iterations == 3);
+  CHECK(failed.residual > 1e-12);
+
+  std::vector<Vec2> zero_b(system.n, Vec2::Zero()), guess(system.n, Vec2(1.0, 2.0));
+  const auto zero = silt::viscous_stage::conjugate_gradient<2, double>(
+      apply, std::span<const double>(diagonal), std::span<const Vec2>(zero_b),
+      std::span<Vec2>(guess), 1e-12, 10, work);
+  CHECK(zero.converged);
+  CHECK(guess[7] == Vec2::Zero());
+}
+
+TEST_CASE("Blocked sums do not depend on the thread count", "[viscous_stage][openmp]") {
+#ifdef _OPENMP
+  const std::int64_t n = 100000;
+  const auto term = [](std::int64_t i) {
+    const double t = static_cast<double>(i);
+    return Eigen::Array<double, 1, 1>(std::sin(t) * 1e3 + 1.0 / (1.0 + t));
+  };
+  const int previous = omp_get_max_threads();
+  omp_set_dynamic(0);
+  const auto plain = [&] {
+    double sum = 0;
+#pragma omp parallel for reduction(+ : sum)
+    for (std::int64_t i = 0; i < n; ++i) sum += term(i)[0];
+    return sum;
+  };
+  omp_set_num_threads(1);
+  const double blocked_one = silt::detail::blocked_sum<1>(n, term)[0];
+  const double plain_one = plain();
+  omp_set_num_threads(2);
+  REQUIRE(omp_get_max_threads() == 2);
+  const double blocked_two = silt::detail::blocked_sum<1>(n, term)[0];
+  const double plain_two = plain();
+  omp_set_num_threads(previous);
+  INFO("blocked " << blocked_one << " / " << blocked_two << ", plain reduction " << plain_one
+                  << " / " << plain_two);
+  CHECK(blocked_one == blocked_two);  // bitwise
+  CHECK(plain_one != plain_two);      // the control: order matters for these terms
+#else
+  SILT_SKIP("built without OpenMP: nothing to compare");
+#endif
+}
