@@ -7,3 +7,9 @@ foreach(source IN LISTS silt_bench_sources)
   target_link_libraries(bench_${name} PRIVATE silt::silt benchmark::benchmark)
   silt_project_options(bench_${name})
 endforeach()
+
+# What accuracy costs in time: a plain program (no Google Benchmark), run by
+# scripts/accuracy-vs-time.sh.
+add_executable(accuracy_cost accuracy_cost.cpp)
+target_link_libraries(accuracy_cost PRIVATE silt::silt)
+silt_project_options(accuracy_cost)
