@@ -127,7 +127,8 @@ template <class Solver>
       .set("particle_steps_per_second", report.particle_steps_per_second)
       .set("bytes_per_particle", solver.bytes_per_particle())
       .set("smoothing_ratio", solver.config().smoothing_ratio)
-      .set("state_hash", hex(report.state_hash));
+      .set("state_hash", hex(report.state_hash))
+      .set("removed_particles", solver.removed_count());
   if constexpr (Solver::implicit_viscosity) {
     const auto& solves = solver.viscous_solves();
     json.set("viscous_stage", "implicit")

@@ -51,6 +51,21 @@ class ParticleSet<Dim, Scalar, detail::TypeList<Tags...>> {
     (std::get<FieldColumn<Dim, Scalar, Tags>>(columns_).values.resize(n), ...);
   }
 
+  /// Keeps the particles whose keep[i] is true, in order, dropping the others from every field;
+  /// returns the number dropped.
+  std::size_t keep_only(const std::vector<unsigned char>& keep) {
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < keep.size(); ++i) {
+      if (!keep[i]) continue;
+      if (kept != i)
+        (move_entry(std::get<FieldColumn<Dim, Scalar, Tags>>(columns_).values, i, kept), ...);
+      ++kept;
+    }
+    const std::size_t dropped = size() - kept;
+    resize(kept);
+    return dropped;
+  }
+
   /// Calls f(tag, array) for every field, in declaration order.
   template <class F>
   void for_each_field(F&& f) {
@@ -67,6 +82,11 @@ class ParticleSet<Dim, Scalar, detail::TypeList<Tags...>> {
   }
 
  private:
+  template <class T>
+  static void move_entry(std::vector<T>& column, std::size_t from, std::size_t to) {
+    column[to] = column[from];
+  }
+
   std::tuple<FieldColumn<Dim, Scalar, Tags>...> columns_;
 };
 

@@ -112,7 +112,8 @@ void write_checkpoint(const Solver& solver, const std::filesystem::path& path) {
 }
 
 /// Restores a checkpoint written by write_checkpoint into `solver`, which must have the same
-/// composition (dimension, precision, fields) and particle count. Throws std::invalid_argument
+/// composition (dimension, precision, fields) and scene (the checkpoint may hold fewer particles
+/// where open faces of the domain removed some). Throws std::invalid_argument
 /// (bad input: the examples exit with code 2) naming the file for a missing, truncated or
 /// corrupted file, another format version, or a checkpoint of another composition; the solver
 /// is left untouched then.
@@ -141,12 +142,15 @@ void read_checkpoint(Solver& solver, const std::filesystem::path& path) {
   if (reader.read<std::uint32_t>() != static_cast<std::uint32_t>(Solver::dimension) ||
       reader.read<std::uint32_t>() != sizeof(typename Solver::scalar_type))
     fail("was written by a solver of another dimension or precision");
-  if (reader.read<std::uint64_t>() != solver.size())
+  const auto count = reader.read<std::uint64_t>();
+  if (count > solver.scene_count() ||
+      (count != solver.scene_count() && !solver.config().has_open_faces()))
     fail("holds another number of particles than this scene");
   const auto time = reader.read<double>();
   const auto steps = reader.read<std::uint64_t>();
 
   auto restored = solver.particles();  // a copy: the solver changes only if everything reads
+  restored.resize(static_cast<std::size_t>(count));  // fewer where open faces removed some
   restored.for_each_field([&](auto tag, auto& column) {
     using Tag = decltype(tag);
     if constexpr (!Tag::transient) {

@@ -7,6 +7,9 @@
 #include <cmath>
 #include <silt/core/types.hpp>
 #include <silt/core/validate.hpp>
+#include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace silt {
 
@@ -23,7 +26,13 @@ struct SolverConfig {
   /// On periodic axes it is the period and every particle must lie inside it.
   Box<Dim, double> domain{};
   std::array<bool, Dim> periodic{};  ///< periodic along each axis
-  double fixed_time_step = 0.0;      ///< > 0: use this step instead of the adaptive bound, s
+  /// Open faces of the domain (outflow): open_lower[d] is the face x_d = domain.lower[d],
+  /// open_upper[d] the face x_d = domain.upper[d]. A fluid particle that has crossed an open
+  /// face at the end of a step is removed and counted (Solver::removed_count()); one that has
+  /// crossed a closed face stops the run with SimulationError. Open faces need an explicit
+  /// domain and a non-periodic axis.
+  std::array<bool, Dim> open_lower{}, open_upper{};
+  double fixed_time_step = 0.0;  ///< > 0: use this step instead of the adaptive bound, s
   /// A step below this stops the run with SimulationError (a collapsing step means the state
   /// has gone bad), s.
   double min_time_step = 1e-12;
@@ -41,6 +50,25 @@ struct SolverConfig {
     for (int d = 0; d < Dim; ++d) require_finite("gravity", gravity[d]);
     require_non_negative("fixed_time_step", fixed_time_step);
     require_non_negative("min_time_step", min_time_step);
+    const bool explicit_domain = ((domain.upper - domain.lower).array() > 0).all();
+    for (int d = 0; d < Dim; ++d) {
+      for (const auto& [name, open] :
+           {std::pair{"open_lower", open_lower[d]}, std::pair{"open_upper", open_upper[d]}}) {
+        if (!open) continue;
+        const std::string face = std::string(name) + "[" + std::to_string(d) + "]";
+        if (!explicit_domain)
+          throw std::invalid_argument(face + " needs an explicit SolverConfig::domain");
+        if (periodic[d])
+          throw std::invalid_argument(face + " is on a periodic axis: a face is open or periodic");
+      }
+    }
+  }
+
+  /// Whether any face of the domain is open.
+  [[nodiscard]] bool has_open_faces() const {
+    for (int d = 0; d < Dim; ++d)
+      if (open_lower[d] || open_upper[d]) return true;
+    return false;
   }
 };
 

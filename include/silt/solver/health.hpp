@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -59,6 +60,46 @@ void check_finite_state(const Particles& particles, std::size_t step, double tim
   if constexpr (Particles::template has<field::Phase>)
     message << ", phase " << static_cast<int>(particles.template get<field::Phase>()[i]);
   message << ")";
+  throw SimulationError(message.str());
+}
+
+/// Finds the first fluid particle (in storage order) beyond a closed face of `domain` (periodic
+/// axes and open faces excepted); throws SimulationError naming it, the face and the position.
+template <class Particles, class Box, std::size_t Dim>
+void check_inside_domain(const Particles& particles, const Box& domain,
+                         const std::array<bool, Dim>& periodic,
+                         const std::array<bool, Dim>& open_lower,
+                         const std::array<bool, Dim>& open_upper, std::size_t step, double time) {
+  const auto& x = particles.template get<field::Position>();
+  const auto& kind = particles.template get<field::ParticleKind>();
+  const auto n = static_cast<std::int64_t>(particles.size());
+  const auto outside = [&](std::int64_t i, int d) {
+    if (periodic[d]) return 0;
+    if (!open_lower[d] && x[i][d] < domain.lower[d]) return -1;
+    if (!open_upper[d] && x[i][d] > domain.upper[d]) return 1;
+    return 0;
+  };
+  std::int64_t first_bad = n;
+#pragma omp parallel for schedule(static) reduction(min : first_bad)
+  for (std::int64_t i = 0; i < n; ++i) {
+    if (kind[i] != field::Kind::fluid) continue;
+    for (int d = 0; d < static_cast<int>(Dim); ++d)
+      if (outside(i, d) != 0) first_bad = std::min(first_bad, i);
+  }
+  if (first_bad == n) return;
+  const auto i = first_bad;
+  int axis = 0;
+  while (outside(i, axis) == 0) ++axis;
+  const bool upper = outside(i, axis) > 0;
+  std::ostringstream message;
+  message << "fluid particle id " << particles.template get<field::Id>()[i];
+  if constexpr (Particles::template has<field::Phase>)
+    message << " (phase " << static_cast<int>(particles.template get<field::Phase>()[i]) << ")";
+  message << " left the domain through its " << (upper ? "upper" : "lower") << " face on axis "
+          << axis << " at step " << step << ", t = " << time << " s: coordinate " << x[i][axis]
+          << " m " << (upper ? ">" : "<") << " "
+          << (upper ? domain.upper[axis] : domain.lower[axis]) << " m (open the face with "
+          << "SolverConfig::" << (upper ? "open_upper" : "open_lower") << " to let fluid out)";
   throw SimulationError(message.str());
 }
 

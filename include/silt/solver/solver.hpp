@@ -141,6 +141,8 @@ class Solver {
       ++steps_;
       last_dt_ = dt;
       detail::check_finite_state(particles_, steps_, time_);
+      detail::check_inside_domain(particles_, cells_.config().domain, config_.periodic,
+                                  config_.open_lower, config_.open_upper, steps_, time_);
       if (!(static_cast<double>(dt) >= config_.min_time_step)) {
         std::ostringstream message;
         message << "time step " << dt << " s at step " << steps_ << ", t = " << time_
@@ -161,8 +163,13 @@ class Solver {
         throw;
       }
     }
+    if (config_.has_open_faces()) remove_outflow();
     return dt;
   }
+
+  /// Fluid particles removed so far through the open faces of the domain
+  /// (SolverConfig::open_lower, open_upper).
+  [[nodiscard]] std::size_t removed_count() const { return removed_; }
 
   /// Sets every particle's density to hydrostatic equilibrium under a free surface at
   /// `surface_elevation` (pressure rho_0 |g| (z_s - z), zero above it), via the equation of state.
@@ -187,14 +194,26 @@ class Solver {
   void initialise_at_rest();
 
   /// Replaces the particle state, the time and the step count (restart from a checkpoint, see
-  /// io::read_checkpoint). The particle count must not change.
+  /// io::read_checkpoint). The particles are the scene's, less those an open face has removed:
+  /// without open faces the count must not change.
   void restore_state(Particles particles, double time, std::size_t steps) {
-    if (particles.size() != particles_.size())
-      throw std::invalid_argument("restore_state: the particle count differs from the scene's");
+    if (particles.size() > scene_count_ ||
+        (particles.size() != scene_count_ && !config_.has_open_faces()))
+      throw std::invalid_argument(
+          "restore_state: the particle count differs from the scene's (fewer only where open "
+          "faces removed some)");
     particles_ = std::move(particles);
     time_ = time;
     steps_ = steps;
+    const auto& kind = particles_.template get<field::ParticleKind>();
+    fluid_count_ =
+        static_cast<std::size_t>(std::count(kind.begin(), kind.end(), field::Kind::fluid));
+    removed_ = scene_count_ - particles_.size();
+    rebuild_neighbours();
   }
+
+  /// Particles in the scene the solver was built from (removed ones included).
+  [[nodiscard]] std::size_t scene_count() const { return scene_count_; }
 
   // --- Integrator interface -------------------------------------------------------------
 
@@ -326,6 +345,7 @@ class Solver {
     if (std::abs(scene.spacing() - config_.particle_spacing) > 1e-9 * config_.particle_spacing)
       throw_invalid("scene spacing", scene.spacing(), "equal to SolverConfig::particle_spacing");
     fluid_count_ = scene.count(field::Kind::fluid);
+    scene_count_ = scene.particles().size();
     if (fluid_count_ == 0)
       throw std::invalid_argument("the scene has no fluid particles: add a fluid block");
     const auto& source = scene.particles();
@@ -412,6 +432,29 @@ class Solver {
       return particles_.template get<field::Phase>()[i];
     else
       return 0;
+  }
+
+  /// Removes the fluid particles beyond an open face of the domain (outflow) and counts them.
+  void remove_outflow() {
+    const auto& x = particles_.template get<field::Position>();
+    const auto& kind = particles_.template get<field::ParticleKind>();
+    const auto& domain = cells_.config().domain;
+    std::vector<unsigned char> keep(particles_.size(), 1);
+    bool any = false;
+    for (std::size_t i = 0; i < particles_.size(); ++i) {
+      if (kind[i] != field::Kind::fluid) continue;
+      for (int d = 0; d < Dim; ++d) {
+        if ((config_.open_lower[d] && x[i][d] < domain.lower[d]) ||
+            (config_.open_upper[d] && x[i][d] > domain.upper[d])) {
+          keep[i] = 0;
+          any = true;
+        }
+      }
+    }
+    if (!any) return;
+    const std::size_t dropped = particles_.keep_only(keep);
+    removed_ += dropped;
+    fluid_count_ -= dropped;
   }
 
   /// Sorts particles by cell (counting sort) and carries the persistent fields along.
@@ -571,6 +614,8 @@ class Solver {
   };
   std::vector<ScratchBlock> scratch_;
   std::size_t fluid_count_ = 0;
+  std::size_t scene_count_ = 0;  ///< particles in the scene
+  std::size_t removed_ = 0;      ///< fluid particles removed through open faces
   double time_ = 0.0;
   std::size_t steps_ = 0;
   Scalar last_dt_ = 0;
