@@ -318,3 +318,62 @@ TEST_CASE("Stability: density ratio 2.7 under water", "[stability][sediment]") {
 TEST_CASE("Stability: density ratio 10 under water", "[stability][sediment]") {
   heavy_block(10000, 50);
 }
+
+// A dry granular layer at rest (mu(I) glass beads of Lajeunesse et al. 2005, bulk density
+// 1500 kg/m^3) 0.1 m deep: its free surface has near-zero pressure and shear, where mu(I) is at
+// its least regular, and eta_max is at the top of its range, 1e6 Pa s, through the implicit
+// viscous stage at the CFL step (the explicit viscous bound would be 0.125 h^2 rho / eta_max =
+// 7.5e-8 s). Double and float. Own check: no grain moves more than dx/4 over 2 s
+// (20 sqrt(H/g)), and the mean step stays above 1000 x the explicit viscous bound.
+template <class Precision>
+void granular_layer_at_rest() {
+  using Viscosity = silt::viscosity::Rheological<silt::rheology::MuI>;
+  using Solver = silt::Solver<2, Precision, Viscosity, silt::boundary::DynamicNoSlip,
+                              silt::viscous_stage::Implicit>;
+  constexpr double dx = 0.01, width = 0.3, depth = 0.1, density = 1500, eta_max = 1e6;
+  silt::Scene<2> scene(dx);
+  scene.add_fluid_block({{0, 0}, {width, depth}});
+  scene.add_tank({{0, 0}, {width, depth}}, 4);
+  silt::SolverConfig<2> config;
+  config.particle_spacing = dx;
+  silt::eos::Tait tait;
+  tait.reference_density = density;
+  tait.speed_of_sound = 10 * std::sqrt(g * depth);
+  Solver solver(config, scene, tait,
+                Viscosity{silt::rheology::materials::lajeunesse_glass_beads(eta_max)});
+  solver.initialise_hydrostatic(depth);
+  std::vector<silt::Vec<2, double>> start(solver.size());
+  {
+    const auto& x = solver.particles().template get<silt::field::Position>();
+    const auto& id = solver.particles().template get<silt::field::Id>();
+    for (std::size_t i = 0; i < solver.size(); ++i) start[id[i]] = x[i].template cast<double>();
+  }
+  double moved = 0;
+  const auto inv = run_checked(solver, 2.0, {{0, 0}, {width, depth}}, depth, [&](auto& s) {
+    const auto& x = s.particles().template get<silt::field::Position>();
+    const auto& id = s.particles().template get<silt::field::Id>();
+    const auto& kind = s.particles().template get<silt::field::ParticleKind>();
+    for (std::size_t i = 0; i < s.size(); ++i)
+      if (kind[i] == silt::field::Kind::fluid)
+        moved = std::max(moved, (x[i].template cast<double>() - start[id[i]]).norm());
+  });
+  require_invariants(inv);
+  const double h = solver.smoothing_length();
+  const double explicit_bound = 0.125 * h * h * density / eta_max;
+  const double mean_step = solver.time() / static_cast<double>(solver.steps());
+  INFO("largest grain displacement "
+       << moved / dx << " dx; mean step " << mean_step << " s, " << mean_step / explicit_bound
+       << " x the explicit viscous bound; CG iterations " << solver.viscous_solves().iterations
+       << " in " << solver.viscous_solves().solves << " solves");
+  CHECK(moved < dx / 4);
+  CHECK(mean_step > 1000 * explicit_bound);
+}
+
+TEST_CASE("Stability: granular layer at rest with eta_max = 1e6 Pa s", "[stability][sediment]") {
+  granular_layer_at_rest<silt::Precision<double>>();
+}
+
+TEST_CASE("Stability: granular layer at rest with eta_max = 1e6 Pa s in float",
+          "[stability][sediment][float]") {
+  granular_layer_at_rest<silt::Precision<float>>();
+}
