@@ -64,11 +64,11 @@ std::string timed_key(const std::string& prefix, double t) {
 /// Base-pressure samples every this much simulated time, s.
 constexpr double pressure_interval = 0.01;
 
-template <class EffectivePressure>
+template <class EffectivePressure, class Stage>
 int simulate(const SubmergedCollapse& setup, const silt::app::RunOptions& options,
              silt::app::ProfileRecorder& profiles, const std::string& model_name,
              const std::optional<RondonData>& data) {
-  auto solver = setup.template make_solver<EffectivePressure>();
+  auto solver = setup.template make_solver<EffectivePressure, Stage>();
   const double initial_grain_mass = setup.grain_mass(solver);
   const double initial_fluid_mass = setup.fluid_mass(solver);
   const double initial_grain_volume = setup.grain_volume(solver);
@@ -208,8 +208,8 @@ int main(int argc, char** argv) {
         "viscous fluid; mu(I) sediment with Terzaghi (or Fourtakas-Rogers) effective pressure.",
         defaults);
     cli.add_option("--eta-max", setup.eta_max,
-                   "cap on the mu(I) viscosity [Pa s]: larger is closer to a yield stress, "
-                   "with a viscous time step proportional to 1 / eta_max",
+                   "cap on the mu(I) viscosity [Pa s]: larger is closer to a yield stress "
+                   "(with --viscous-stage explicit the time step is proportional to 1 / eta_max)",
                    silt::app::Range::above(0));
     cli.add_option("--sound-speed-factor", setup.sound_speed_factor,
                    "c_0 of both phases as a multiple of sqrt(g h_f), h_f the fluid depth", 1.0,
@@ -218,6 +218,8 @@ int main(int argc, char** argv) {
     cli.add_choice("--effective-pressure", model,
                    "pore-pressure model of the sediment's effective pressure",
                    {"terzaghi", "fourtakas-rogers"});
+    std::string stage = "explicit";  // see SubmergedCollapse::eta_max
+    silt::app::add_viscous_stage_options(cli, stage, setup.implicit);
     std::vector<double> extra_times;
     cli.add_list("--profile-times", extra_times,
                  "extra times for profiles.csv [s], comma-separated, in [0, t-end] (besides 0, "
@@ -235,10 +237,15 @@ int main(int argc, char** argv) {
     setup.validate();  // before any output folder exists
     silt::app::set_thread_count(options.threads);
     const auto data = RondonData::load(SILT_DATA_DIR);
-    if (model == "fourtakas-rogers")
-      return simulate<silt::effective_pressure::FourtakasRogers>(setup, options, profiles, model,
-                                                                 data);
-    return simulate<silt::effective_pressure::TerzaghiColumn>(setup, options, profiles, model,
-                                                              data);
+    using silt::effective_pressure::FourtakasRogers;
+    using silt::effective_pressure::TerzaghiColumn;
+    using silt::viscous_stage::Explicit;
+    using silt::viscous_stage::Implicit;
+    const bool terzaghi = model != "fourtakas-rogers";
+    if (stage == "implicit")
+      return terzaghi ? simulate<TerzaghiColumn, Implicit>(setup, options, profiles, model, data)
+                      : simulate<FourtakasRogers, Implicit>(setup, options, profiles, model, data);
+    return terzaghi ? simulate<TerzaghiColumn, Explicit>(setup, options, profiles, model, data)
+                    : simulate<FourtakasRogers, Explicit>(setup, options, profiles, model, data);
   });
 }

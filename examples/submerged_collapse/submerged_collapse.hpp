@@ -56,10 +56,11 @@ namespace silt::examples {
 /// (MuI::solid_fraction = 1, the paper's Eq. 12 as printed, as in granular_collapse).
 struct SubmergedCollapse {
   using Phases = phase::WaterSediment<rheology::MuI>;
-  /// The solver with a given effective-pressure model (TerzaghiColumn by default).
-  template <class EffectivePressure>
-  using SolverWith =
-      silt::Solver<2, Phases, EffectivePressure, boundary::DynamicNoSlip, diffusion::DeltaSph>;
+  /// The solver with a given effective-pressure model and viscous stage (explicit by default:
+  /// see eta_max).
+  template <class EffectivePressure, class Stage = viscous_stage::Explicit>
+  using SolverWith = silt::Solver<2, Phases, EffectivePressure, boundary::DynamicNoSlip,
+                                  diffusion::DeltaSph, Stage>;
   using Solver = SolverWith<effective_pressure::TerzaghiColumn>;
 
   static constexpr double g = 9.81;  ///< m/s^2
@@ -80,10 +81,18 @@ struct SubmergedCollapse {
   /// unchanged at every data time (0.128 m at 0.636 s, 0.144 m at 3.94 s) and the deposit 3 mm
   /// higher at 4 s (R_x(4 s) 0.056 instead of 0.045; 0.024, 0.016, 0.022 instead of 0.021,
   /// 0.017, 0.026 at 0.66, 1.32, 2 s): the runout is set by friction, not by the cap, and the
-  /// creep under the cap lowers the late deposit.
+  /// creep under the cap lowers the late deposit. With the implicit viscous stage
+  /// (--viscous-stage implicit) the cap costs no step, and at 1e4 Pa s (dx = 4 mm, 4 s: 25152
+  /// steps, the same as explicit with 40 Pa s, for 1.6 x the wall time) R_x is 0.024, 0.019,
+  /// 0.028, 0.085 at 0.66, 1.32, 2, 4 s: without the creep the deposit stays higher than the
+  /// measured one, the missing dilatancy - pore-pressure coupling (main.cpp) shows, and R_x(4 s)
+  /// exceeds the aim of 0.05. So this case keeps the explicit stage with 40 Pa s by default,
+  /// which at dx = 2 mm costs no extra steps.
   double eta_max = 40.0;
 
   // Numerics.
+  /// CG settings of the implicit viscous stage (viscous_stage::Implicit, --viscous-stage).
+  viscous_stage::Implicit implicit{};
   double dx = 2.0e-3;                ///< particle spacing, m
   double sound_speed_factor = 10.0;  ///< c_0 / sqrt(g h_f)
   double smoothing_ratio = 2.0;      ///< h / dx
@@ -125,6 +134,7 @@ struct SubmergedCollapse {
 
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const {
+    implicit.validate();
     require_positive("column_length", column_length);
     require_positive("column_height", column_height);
     if (!(tank_length > column_length))
@@ -156,12 +166,14 @@ struct SubmergedCollapse {
   }
 
   /// The solver at rest in layered hydrostatic equilibrium, ready to release the column.
-  template <class EffectivePressure = effective_pressure::TerzaghiColumn>
-  [[nodiscard]] SolverWith<EffectivePressure> make_solver() const {
+  template <class EffectivePressure = effective_pressure::TerzaghiColumn,
+            class Stage = viscous_stage::Explicit>
+  [[nodiscard]] SolverWith<EffectivePressure, Stage> make_solver() const {
     SolverConfig<2> config;
     config.particle_spacing = dx;
     config.smoothing_ratio = smoothing_ratio;
-    SolverWith<EffectivePressure> solver(config, scene(), phases());
+    SolverWith<EffectivePressure, Stage> solver(config, scene(), phases(),
+                                                viscous_stage::settings<Stage>(implicit));
     solver.initialise_at_rest();
     return solver;
   }

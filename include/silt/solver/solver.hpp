@@ -4,6 +4,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -532,6 +533,14 @@ class Solver {
             rest_density(phase),
             static_cast<Scalar>(config_.particle_spacing),
             config_.gravity.template cast<Scalar>()};
+  }
+
+  /// pair_constants of every phase, indexed by phase.
+  std::array<PairConstants<Dim, Scalar>, Phases::count> all_pair_constants() const {
+    std::array<PairConstants<Dim, Scalar>, Phases::count> constants{};
+    for (int phase = 0; phase < Phases::count; ++phase)
+      constants[phase] = pair_constants(static_cast<std::uint8_t>(phase));
+    return constants;
   }
 
   /// Largest eta / rho_0 of the flow, m^2/s (the viscous time-step bound).

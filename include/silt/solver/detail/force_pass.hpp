@@ -177,9 +177,7 @@ auto Solver<Dim, Policies...>::force_pass() -> Scalar {
   auto& a = particles_.template get<field::Acceleration>();
   auto& drho = particles_.template get<field::DensityRate>();
   const std::span<const VecType> positions(x.data(), x.size());
-  std::array<PairConstants<Dim, Scalar>, Phases::count> phase_constants{};
-  for (int phase = 0; phase < Phases::count; ++phase)
-    phase_constants[phase] = pair_constants(static_cast<std::uint8_t>(phase));
+  const auto phase_constants = all_pair_constants();
   const Scalar h = kernel_.smoothing_length();
   const auto n = static_cast<std::int64_t>(particles_.size());
 

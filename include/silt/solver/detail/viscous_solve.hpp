@@ -99,9 +99,7 @@ void Solver<Dim, Policies...>::assemble_viscous_system(Scalar dt) {
   system.diagonal.resize(count);
   system.rhs.resize(count);
 
-  std::array<PairConstants<Dim, Scalar>, Phases::count> phase_constants{};
-  for (int phase = 0; phase < Phases::count; ++phase)
-    phase_constants[phase] = pair_constants(static_cast<std::uint8_t>(phase));
+  const auto phase_constants = all_pair_constants();
   const VecType unit = VecType::UnitX();
 #pragma omp parallel for schedule(static)
   for (std::int64_t ii = 0; ii < n; ++ii) {
