@@ -37,6 +37,8 @@
 // has the same median |x| (tan = A / L^2, L = median |x| / (1 - 1/sqrt 2)): robust to the few
 // grains a flow leaves in chains above the surface or spread thin at the toe. It reads
 // 15.0 deg on the initial 15 deg heap and 41.7 deg on the lattice 45 deg heap.
+#include "support/granular_heap.hpp"
+
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -50,29 +52,7 @@
 
 namespace {
 
-constexpr double g = 9.81, height = 0.2, dx = height / 10, bulk_density = 1500;
-constexpr double eta_max = 1.0e4, duration = 1.0;
-constexpr double repose_deg = 20.90, mu_2_deg = 32.76;
-
-double radians(double angle_deg) { return angle_deg * std::numbers::pi / 180; }
-double degrees(double angle_rad) { return angle_rad * 180 / std::numbers::pi; }
-
-using Viscosity = silt::viscosity::Rheological<silt::rheology::MuI>;
-template <class Stage>
-using HeapSolver = silt::Solver<2, Viscosity, silt::boundary::DynamicNoSlip, Stage>;
-
-// Lajeunesse et al. (2005) glass beads (NOTES.md); static_friction_deg is atan(mu_s).
-silt::rheology::MuI glass_beads(double static_friction_deg, double dynamic_friction_deg,
-                                double cap) {
-  silt::rheology::MuI mu_i;
-  mu_i.mu_s = std::tan(radians(static_friction_deg));
-  mu_i.mu_2 = std::tan(radians(dynamic_friction_deg));
-  mu_i.inertial_number_scale = 0.279;
-  mu_i.grain_diameter = 1.15e-3;
-  mu_i.grain_density = 2500;
-  mu_i.eta_max = cap;
-  return mu_i;
-}
+using namespace silt::test::heap;
 
 struct HeapResult {
   double initial_height = 0, final_height = 0;  // top of the grains, m
@@ -125,53 +105,11 @@ double top_of_grains(const auto& solver) {
 template <class Stage = silt::viscous_stage::Explicit>
 HeapResult run_heap(double slope_deg, double cap = eta_max, double static_friction_deg = repose_deg,
                     double dynamic_friction_deg = mu_2_deg) {
-  using Solver = HeapSolver<Stage>;
-  const double tan_slope = std::tan(radians(slope_deg));
-  const double half_base = height / tan_slope;
-  silt::SolverConfig<2> config;
-  config.particle_spacing = dx;
-  config.smoothing_ratio = 2.0;
-  const double support = Solver::Kernel::support_in_h * config.smoothing_ratio * dx;
-  const int layers = static_cast<int>(std::ceil(support / dx - 1e-9));
-  // The floor reaches past the base, and past 2.5 H for the flowing heap's runout.
-  const long floor_columns =
-      std::lround(std::ceil((std::max(half_base, 2.5 * height) + support) / dx));
-
-  // Lattice columns [k dx, (k+1) dx], k in [-floor_columns, floor_columns), filled with the
-  // lattice points (k + 1/2, j + 1/2) dx that lie under the slope line.
-  silt::Scene<2> scene(dx);
-  std::map<long, double> column_top;
-  for (long k = -floor_columns; k < floor_columns; ++k) {
-    const double surface = height - std::abs((static_cast<double>(k) + 0.5) * dx) * tan_slope;
-    const long points = std::lround(std::ceil(surface / dx - 0.5));
-    if (points <= 0) continue;
-    const double top = static_cast<double>(points) * dx;
-    column_top[k] = top;
-    scene.add_fluid_block(
-        {{static_cast<double>(k) * dx, 0}, {static_cast<double>(k + 1) * dx, top}});
-  }
-  const double floor_end = static_cast<double>(floor_columns) * dx;
-  scene.add_boundary_block({{-floor_end, -layers * dx}, {floor_end, 0}});
-
-  silt::eos::Tait tait;
-  tait.reference_density = bulk_density;
-  tait.speed_of_sound = 20 * std::sqrt(g * height);
-  Solver solver(config, scene, tait,
-                Viscosity{glass_beads(static_friction_deg, dynamic_friction_deg, cap)});
-
-  // Lithostatic start, per column: p = rho g (column top - z), carried on into the floor below
-  // the column; the bare floor starts at rest density.
+  auto heap = make_heap<Stage>(slope_deg, cap, static_friction_deg, dynamic_friction_deg);
+  auto& solver = heap.solver;
+  const double floor_end = heap.floor_end;
   auto& particles = solver.particles();
   const auto& x = particles.template get<silt::field::Position>();
-  auto& rho = particles.template get<silt::field::Density>();
-  const auto& eos = solver.equation_of_state();
-  const double rest_pressure = eos.pressure(bulk_density);
-  for (std::size_t i = 0; i < particles.size(); ++i) {
-    const auto column = column_top.find(std::lround(std::floor(x[i][0] / dx)));
-    const double depth = column == column_top.end() ? 0.0 : std::max(0.0, column->second - x[i][1]);
-    rho[i] = eos.density(bulk_density * g * depth + rest_pressure);
-  }
-
   const auto& id = particles.template get<silt::field::Id>();
   const auto& kind = particles.template get<silt::field::ParticleKind>();
   std::vector<silt::Vec<2, double>> start(particles.size());

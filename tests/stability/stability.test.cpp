@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "support/granular_heap.hpp"
+
 namespace {
 
 constexpr double g = 9.81;
@@ -376,4 +378,35 @@ TEST_CASE("Stability: granular layer at rest with eta_max = 1e6 Pa s", "[stabili
 TEST_CASE("Stability: granular layer at rest with eta_max = 1e6 Pa s in float",
           "[stability][sediment][float]") {
   granular_layer_at_rest<silt::Precision<float>>();
+}
+
+// The granular heap of tests/sediment/granular_heap (15 deg slopes, below the repose angle of
+// 20.9 deg): its free surface has near-zero pressure and shear, with eta_max at the top of its
+// range, 1e6 Pa s, through the implicit viscous stage at the CFL step, over 1 s
+// (7 sqrt(H/g)). Own check: no grain moves more than dx / 20 (measured in the sediment test:
+// 0.0035 dx).
+TEST_CASE("Stability: granular heap below the repose angle with eta_max = 1e6 Pa s",
+          "[stability][sediment]") {
+  namespace heap = silt::test::heap;
+  auto built = heap::make_heap<silt::viscous_stage::Implicit>(15.0, 1e6);
+  auto& solver = built.solver;
+  std::vector<silt::Vec<2, double>> start(solver.size());
+  {
+    const auto& x = solver.particles().get<silt::field::Position>();
+    const auto& id = solver.particles().get<silt::field::Id>();
+    for (std::size_t i = 0; i < solver.size(); ++i) start[id[i]] = x[i];
+  }
+  double moved = 0;
+  const auto inv = run_checked(
+      solver, 1.0, {{-built.floor_end, 0}, {built.floor_end, 1}}, heap::height, [&](auto& s) {
+        const auto& x = s.particles().template get<silt::field::Position>();
+        const auto& id = s.particles().template get<silt::field::Id>();
+        const auto& kind = s.particles().template get<silt::field::ParticleKind>();
+        for (std::size_t i = 0; i < s.size(); ++i)
+          if (kind[i] == silt::field::Kind::fluid)
+            moved = std::max(moved, (x[i] - start[id[i]]).norm());
+      });
+  require_invariants(inv);
+  INFO("largest grain displacement " << moved / heap::dx << " dx");
+  CHECK(moved < heap::dx / 20);
 }
