@@ -121,7 +121,7 @@ int main(int argc, char** argv) {
         std::cerr << "granular_collapse: warning: the grains reached the end of the flume\n";
       return 0;
     };
-    if (stage == "implicit") return simulate(setup.make_solver<silt::viscous_stage::Implicit>());
-    return simulate(setup.make_solver<silt::viscous_stage::Explicit>());
+    return silt::app::with_viscous_stage(
+        stage, [&]<class Stage>(Stage) { return simulate(setup.make_solver<Stage>()); });
   });
 }

@@ -134,13 +134,10 @@ int main(int argc, char** argv) {
 
     using silt::effective_pressure::FourtakasRogers;
     using silt::effective_pressure::TerzaghiColumn;
-    using silt::viscous_stage::Explicit;
-    using silt::viscous_stage::Implicit;
     const bool terzaghi = model == silt::examples::terzaghi_name;
-    if (stage == "implicit")
-      return terzaghi ? simulate<TerzaghiColumn, Implicit>(setup, options, model, profiles)
-                      : simulate<FourtakasRogers, Implicit>(setup, options, model, profiles);
-    return terzaghi ? simulate<TerzaghiColumn, Explicit>(setup, options, model, profiles)
-                    : simulate<FourtakasRogers, Explicit>(setup, options, model, profiles);
+    return silt::app::with_viscous_stage(stage, [&]<class Stage>(Stage) {
+      return terzaghi ? simulate<TerzaghiColumn, Stage>(setup, options, model, profiles)
+                      : simulate<FourtakasRogers, Stage>(setup, options, model, profiles);
+    });
   });
 }

@@ -239,13 +239,10 @@ int main(int argc, char** argv) {
     const auto data = RondonData::load(SILT_DATA_DIR);
     using silt::effective_pressure::FourtakasRogers;
     using silt::effective_pressure::TerzaghiColumn;
-    using silt::viscous_stage::Explicit;
-    using silt::viscous_stage::Implicit;
     const bool terzaghi = model != "fourtakas-rogers";
-    if (stage == "implicit")
-      return terzaghi ? simulate<TerzaghiColumn, Implicit>(setup, options, profiles, model, data)
-                      : simulate<FourtakasRogers, Implicit>(setup, options, profiles, model, data);
-    return terzaghi ? simulate<TerzaghiColumn, Explicit>(setup, options, profiles, model, data)
-                    : simulate<FourtakasRogers, Explicit>(setup, options, profiles, model, data);
+    return silt::app::with_viscous_stage(stage, [&]<class Stage>(Stage) {
+      return terzaghi ? simulate<TerzaghiColumn, Stage>(setup, options, profiles, model, data)
+                      : simulate<FourtakasRogers, Stage>(setup, options, profiles, model, data);
+    });
   });
 }

@@ -18,6 +18,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <silt/viscous_stage/explicit.hpp>
 #include <silt/viscous_stage/implicit.hpp>
 #include <stdexcept>
 #include <string>
@@ -412,6 +413,15 @@ inline void add_viscous_stage_options(CommandLine& cli, std::string& stage,
                  {"implicit", "explicit"});
   cli.add_option("--viscous-tolerance", implicit.tolerance,
                  "relative residual at which the implicit viscous solve stops", 1e-14, 0.1);
+}
+
+/// Returns run(Stage{}) for the viscous stage that --viscous-stage named: "implicit" gives
+/// viscous_stage::Implicit, anything else viscous_stage::Explicit (add_viscous_stage_options
+/// admits only the two).
+template <class Run>
+decltype(auto) with_viscous_stage(const std::string& stage, Run&& run) {
+  if (stage == "implicit") return run(viscous_stage::Implicit{});
+  return run(viscous_stage::Explicit{});
 }
 
 }  // namespace silt::app

@@ -30,9 +30,9 @@ inline constexpr bool stress_form_viscosity_v = requires {
 /// relative velocity (`static constexpr bool linear_in_velocity = true;`, e.g. Laminar and
 /// Rheological): what an implicit viscous stage (viscous_stage::Implicit) needs.
 template <class V>
-inline constexpr bool linear_viscosity_v = requires {
+inline constexpr bool linear_viscosity_v = !stress_form_viscosity_v<V> && requires {
   requires V::linear_in_velocity;
-} && !stress_form_viscosity_v<V>;
+};
 
 /// A viscosity policy adds a pair term to the momentum equation of particle i:
 /// ```cpp
