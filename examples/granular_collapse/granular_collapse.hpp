@@ -29,10 +29,12 @@ namespace silt::examples {
 /// Numerics: Wendland C2 kernel, h = 2 dx, Tait equation of state with c_0 = 10 sqrt(2 g h0)
 /// (10 x the free-fall speed from the column top), delta-SPH density diffusion with the
 /// hydrostatic correction (Fourtakas et al. 2019) to keep the pressure, which sets the
-/// viscosity, free of checkerboard noise, predictor-corrector integration, and dynamic
-/// boundaries (Crespo et al. 2007): the side walls, the bed and the gate are 4 layers of
-/// boundary particles on the grains' lattice, so the wall faces lie half a spacing outside the
-/// outermost grains.
+/// viscosity, free of checkerboard noise, predictor-corrector integration, and boundary
+/// particles whose pressure and no-slip velocity are extrapolated from the grains
+/// (boundary::Extrapolated, Adami et al. 2012): the side walls, the bed and the gate are 4
+/// layers of boundary particles on the grains' lattice, so the wall faces lie half a spacing
+/// outside the outermost grains. The rheology sees the kernel-averaged pressure
+/// (Rheological::averaged_pressure).
 ///
 /// The gate is `gate_layers` columns of boundary particles at x = l0 + dx/2, l0 + 3dx/2, ...,
 /// just outside the column (so no grain starts inside it), from the bed to one support radius
@@ -40,19 +42,19 @@ namespace silt::examples {
 /// boundary particle (the integrator moves all particles; boundary particles have zero
 /// acceleration). Its viscous pull on the grains is the rheology's, eta = mu(I) p / |gamma_dot|
 /// with the gate showing the grain's own eta, i.e. Coulomb friction with coefficient mu(I) at
-/// the gate face. It drags the grains beside it upwards (measured at t*: the top of the grains
-/// by the gate 5 mm above h0 at dx = l0/25, 11 mm at l0/50; they fall back by 2 t*), and
-/// moving the gate further out would not help while it lies within a support radius of the
-/// grains. Once its lowest particle is a support radius above h0 it can touch no grain, and
-/// park_gate() stops it. boundary::DynamicNoSlip instead of Dynamic was tried: front 4% shorter
-/// at t = 0.3 s, gate lift 8 mm instead of 5 mm at l0/25; the default boundary was kept.
+/// the gate face. It drags the grains beside it upwards, and moving the gate further out would
+/// not help while it lies within a support radius of the grains. Once its lowest particle is a
+/// support radius above h0 it can touch no grain, and park_gate() stops it.
 ///
-/// Known limitation (measured, see main.cpp): the front runs out much further than in the
-/// experiment and does not stop by t = 0.6 s. A sheet thinner than about one kernel support
-/// (4 dx) has near-zero SPH pressure (the free-surface deficit), so mu(I) gives it almost no
-/// friction; refining dx thins the sheet rather than curing it. A pressure for the rheology
-/// taken from the overburden (as the paper's Terzaghi approach does for the pore pressure)
-/// would need a solver hook that does not exist yet.
+/// Why these walls and this pressure (measured at dx = l0/25 and l0/50, runout at 0.6 s):
+/// with dynamic boundaries (Crespo et al. 2007) and each particle's own pressure the runout
+/// was 4 times the law's and grew 25% on halving dx, and the front had not stopped by 0.6 s.
+/// The front was a sheet one particle thick riding 2.4 dx above the bed: the bed's boundary
+/// particles, compressed as the collapse passed over them, kept 1500-1800 Pa (the sheet's
+/// weight is 20 Pa) and held it where the kernel gradient, and with it the bed friction, is
+/// nearly zero; and its own pressure was negative in two thirds of its particles, so mu(I) gave
+/// it no friction. Extrapolated walls alone: runout 0.1008 / 0.1092 m (8.3% apart); with the
+/// averaged pressure too: 0.1021 / 0.1034 m (1.3% apart), and the flow stops by 0.26 s.
 ///
 /// Bulk density: the column is a packing of grains (2500 kg/m^3) at solid fraction 0.6, so the
 /// SPH rest density is 0.6 x 2500 = 1500 kg/m^3 (random close packing of glass beads is
@@ -63,7 +65,7 @@ struct GranularCollapse {
   using Viscosity = viscosity::Rheological<rheology::MuI>;
   /// The solver with viscous stage Stage (viscous_stage::Implicit or Explicit).
   template <class Stage>
-  using SolverWith = silt::Solver<2, Viscosity, diffusion::DeltaSph, Stage>;
+  using SolverWith = silt::Solver<2, Viscosity, diffusion::DeltaSph, boundary::Extrapolated, Stage>;
   /// The default solver: implicit viscosity, so that eta_max costs no time step.
   using Solver = SolverWith<viscous_stage::Implicit>;
 
@@ -93,8 +95,8 @@ struct GranularCollapse {
   double dx = 1.0e-3;                ///< particle spacing, m
   double sound_speed_factor = 10.0;  ///< c_0 / sqrt(2 g h0)
   double smoothing_ratio = 2.0;      ///< h / dx
-  /// flume length / l0: the law (1 + 1.2 a) l0 needs 1.7 l0, the model's front is at 5 l0 by
-  /// t = 0.6 s at dx = l0/50 (see main.cpp).
+  /// flume length / l0: at a = 0.6 the law (1 + 1.2 a) l0 needs 1.7 l0 and the model's front
+  /// stops at 1.95 l0 (see main.cpp); the rest is room for taller columns (--aspect).
   double flume_length_factor = 6.0;
   int gate_layers = 4;  ///< columns of gate particles (>= support radius / dx)
   /// CG settings of the implicit viscous stage (viscous_stage::Implicit, the default solver's).

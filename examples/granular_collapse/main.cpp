@@ -3,17 +3,14 @@
 // and a l0 high released by lifting a gate. Writes ParaView frames, profiles.csv
 // (t, x, free_surface, bed), front.csv (t, front_m) and summary.json under --out.
 //
-// Measured (one thread, shared 2-core machine, default flags except --dx, t_end = 0.6 s;
-// implicit viscous stage, eta_max = 1e4 Pa s):
-//   --dx 0.00212 (l0/25):  1239 particles,  5865 steps, 10 s; front 0.2001 m at 0.6 s
-//   --dx 0.00106 (l0/50):  3144 particles, 11670 steps, 86 s; front 0.2505 m at 0.6 s
-// (explicit with eta_max = 50 Pa s, the former default: 8900 steps, 0.2140 m and 35600 steps,
-// 365 s, 0.2618 m.) The front has not stopped by 0.6 s in either (stop_time_s null) and moves
-// 25% further at the finer spacing: the runout is not converged in dx (see
-// granular_collapse.hpp, "Known limitation": the thin sheet's near-zero SPH pressure, which no
-// viscosity cap cures); dx = l0/100 would cost about 8 x the l0/50 run (4 x particles, 2 x
-// steps at the CFL step). The default dx = l0/50 puts the default column exactly on the
-// lattice (50 x 30 particles).
+// Measured (2 threads, shared 2-core machine, default flags except --dx, t_end = 0.6 s;
+// extrapolated walls, averaged rheology pressure, implicit viscous stage, eta_max = 1e4 Pa s):
+//   --dx 0.00212 (l0/25):  1239 particles,  5687 steps,  16 s; runout 0.10205 m, stops 0.24 s
+//   --dx 0.00106 (l0/50):  3144 particles, 11420 steps, 105 s; runout 0.10337 m, stops 0.26 s
+// Halving dx from l0/25 to l0/50 moves the runout by 1.3% (issue 4 asks for < 5%); the
+// normalised runout (L - l0)/l0 is 0.925 and 0.950 against 1.2 a = 0.72 from the law
+// (docs/validation.md). The default dx = l0/50 puts the default column exactly on the lattice
+// (50 x 30 particles).
 // Profiles are written at 0, t*, 2t*, ... (t* = sqrt(h0/g)), at --profile-times and at the
 // final time, each at the first step at or after the time and labelled with it.
 #include <cmath>

@@ -2,52 +2,66 @@
 // Dry granular dam break (Lajeunesse, Monnier & Homsy 2005) at the coarse resolution dx = l0/25
 // (2.12 mm, about the paper's 2 mm): after the gate has been lifted the column must collapse
 // (front right of l0, deposit below h0), the grain mass is conserved exactly (SPH particles
-// carry fixed masses) and the state stays finite.
+// carry fixed masses), the state stays finite, the flow comes to rest, and the runout follows
+// the published law.
+//
+// The runout law of quasi-2D (rectangular channel) collapses for small aspect ratios:
+// (L_inf - l0) / l0 = 1.2 a for a below about 1.8 (Lube, Huppert, Sparks & Freundt 2005,
+// Phys. Rev. E 72, 041301; Lajeunesse, Monnier & Homsy 2005, Phys. Fluids 17, 103302, find the
+// same linear regime in their channel). Tolerance: 30% of the law's value, the scatter of the
+// published data at a < 1. Measured (a = 0.6, law 0.72): 0.925 at l0/25 (28% long), 0.950 at
+// l0/50 (32% long: the hidden test below fails by that much). With the dynamic walls and the
+// particle's own pressure that the example used before, it was 2.77 at l0/25 and the flow had
+// not stopped by 0.6 s: the rest and runout checks here both failed.
 #include "granular_collapse/granular_collapse.hpp"
 
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <silt/analysis/profiles.hpp>
 
 namespace {
 
-/// The collapse of `setup` run to t_end, the gate parked once clear; returns the solver.
-silt::examples::GranularCollapse::Solver collapse(const silt::examples::GranularCollapse& setup,
-                                                  double t_end) {
-  auto solver = setup.make_solver();
+struct Collapse {
+  silt::examples::GranularCollapse::Solver solver;
   bool parked = false;
-  while (solver.time() < t_end) {
-    solver.step();
-    if (!parked) parked = setup.park_gate(solver);
+  std::optional<double> stop_time;  // kinetic energy below 1% of its peak from then on
+};
+
+/// The collapse of `setup` run to t_end, the gate parked once clear.
+Collapse collapse(const silt::examples::GranularCollapse& setup, double t_end) {
+  Collapse run{setup.make_solver(), false, std::nullopt};
+  silt::analysis::RestDetector rest(0.01);
+  while (run.solver.time() < t_end) {
+    run.solver.step();  // throws SimulationError if the state turns non-finite
+    if (!run.parked) run.parked = setup.park_gate(run.solver);
+    rest.update(run.solver.time(), setup.kinetic_energy(run.solver));
   }
-  return solver;
+  run.stop_time = rest.stop_time();
+  return run;
 }
 
 }  // namespace
 
-TEST_CASE("Granular column collapses once the gate is lifted", "[examples][physics]") {
+TEST_CASE("Granular column collapses once the gate is lifted and comes to rest",
+          "[examples][physics]") {
   silt::examples::GranularCollapse setup;
   setup.dx = setup.column_length / 25;
-  const double l0 = setup.column_length, h0 = setup.column_height();
-  auto solver = setup.make_solver();
-  const double initial_mass = setup.grain_mass(solver);
-  CHECK(setup.front(solver) == Approx(l0).epsilon(1e-9));
-  const auto initial_bed = setup.bed_profile(solver);
-  REQUIRE(initial_bed.max());
-  CHECK(*initial_bed.max() == Approx(h0).epsilon(1e-9));
-
-  // 4 t* (0.23 s): the gate has cleared the column (h0 / gate_speed = 0.04 s) and the
-  // collapse is well under way.
-  const double t_end = 4 * setup.time_scale();
-  bool parked = false;
-  while (solver.time() < t_end) {
-    solver.step();  // throws SimulationError if the state turns non-finite
-    if (!parked) parked = setup.park_gate(solver);
+  const double l0 = setup.column_length, h0 = setup.column_height(), a = setup.aspect_ratio;
+  {
+    const auto start = setup.make_solver();
+    CHECK(setup.front(start) == Approx(l0).epsilon(1e-9));
+    const auto initial_bed = setup.bed_profile(start);
+    REQUIRE(initial_bed.max());
+    CHECK(*initial_bed.max() == Approx(h0).epsilon(1e-9));
   }
-  CHECK(parked);
+  const double t_end = 0.6;  // about 10 t*; the flow stops by 0.25 s
+  const Collapse run = collapse(setup, t_end);
+  const auto& solver = run.solver;
+  CHECK(run.parked);
   const auto& p = solver.particles();
   // The health guard's own check (it also ran after every step).
   CHECK_NOTHROW(silt::detail::check_finite_state(p, solver.steps(), solver.time()));
-  CHECK(setup.grain_mass(solver) == Approx(initial_mass).epsilon(1e-12));
+  CHECK(setup.grain_mass(solver) == Approx(setup.grain_mass(setup.make_solver())).epsilon(1e-12));
 
   const double front = setup.front(solver);
   INFO("front " << front << " m at t = " << solver.time() << " s (l0 = " << l0 << " m)");
@@ -60,25 +74,30 @@ TEST_CASE("Granular column collapses once the gate is lifted", "[examples][physi
   CHECK(*bed.max() > 0.3 * h0);  // but not flattened (no free fall)
   // Grains lifted by the gate's friction fall back: none stays above the column top.
   CHECK(*bed.max() <= h0 + 0.5 * setup.dx);
+
+  // At rest well before t_end, at the runout of the law.
+  REQUIRE(run.stop_time);
+  INFO("stop time " << *run.stop_time << " s");
+  CHECK(*run.stop_time < 0.5 * t_end);
+  const double runout = (front - l0) / l0, law = 1.2 * a;
+  INFO("normalised runout " << runout << " against 1.2 a = " << law);
+  CHECK(std::abs(runout - law) <= 0.3 * law);
 }
 
-// The runout law of quasi-2D (rectangular channel) collapses for small aspect ratios:
-// (L_inf - l0) / l0 = 1.2 a for a below about 1.8 (Lube, Huppert, Sparks & Freundt 2005,
-// Phys. Rev. E 72, 041301; Lajeunesse, Monnier & Homsy 2005, Phys. Fluids 17, 103302, find the
-// same linear regime in their channel). Tolerance: 30% of the law's value, the scatter of the
-// published data at a < 1. It FAILS today and is therefore kept out of the default suite
-// (hidden tag [.], run with `silt_test_examples_granular_collapse "[validation]"`): the model
-// over-predicts the runout about 4-fold (3.04 against 0.72 at t = 0.6 s, still moving; 3.94 at
-// dx = l0/50), because the thin spreading front has near-zero SPH pressure and so almost no
-// mu(I) friction. Move it back into the suite when it holds.
-TEST_CASE("Granular collapse runout follows the small-aspect-ratio law",
-          "[.][validation][examples][physics]") {
-  silt::examples::GranularCollapse setup;
-  setup.dx = setup.column_length / 25;
-  const double l0 = setup.column_length, a = setup.aspect_ratio;
-  const auto solver = collapse(setup, 0.6);
-  const double runout = (setup.front(solver) - l0) / l0;
-  const double law = 1.2 * a;
+// At the example's default dx = l0/50 (hidden tag [.]: about 3 minutes on one thread; run with
+// `silt_test_examples_granular_collapse "[validation]"`).
+TEST_CASE("Granular collapse runout converges in dx", "[.][validation][examples][physics]") {
+  silt::examples::GranularCollapse coarse, fine;
+  coarse.dx = coarse.column_length / 25;
+  fine.dx = fine.column_length / 50;
+  const double l_coarse = coarse.front(collapse(coarse, 0.6).solver);
+  const double l_fine = fine.front(collapse(fine, 0.6).solver);
+  INFO("runout " << l_coarse << " m at l0/25, " << l_fine << " m at l0/50");
+  // Issue 4: the runout changes by less than 5% on halving dx (measured 1.3%).
+  CHECK(std::abs(l_fine - l_coarse) < 0.05 * l_fine);
+  // The law, as above. FAILS today: 0.950 against 0.72 (32% long, the tolerance is 30%).
+  const double runout = (l_fine - fine.column_length) / fine.column_length;
+  const double law = 1.2 * fine.aspect_ratio;
   INFO("normalised runout " << runout << " against 1.2 a = " << law);
   CHECK(std::abs(runout - law) <= 0.3 * law);
 }

@@ -11,7 +11,8 @@
 // grains must not slide on the floor); Wendland C2 with h = 2 dx, Tait with c_0 = 20 sqrt(g H)
 // (compressibility g H / c_0^2 = 0.25%), predictor-corrector, eta_max = 1e4 Pa s, no density
 // diffusion (delta-SPH lowers the pressure, hence the friction, of thin flowing layers: the
-// 45 deg heap then ends at 12.5 deg rather than 16 deg). The density starts lithostatic per
+// 45 deg heap then ended at 12.5 deg rather than 16 deg, measured with the particle's own
+// pressure, before Rheological::averaged_pressure). The density starts lithostatic per
 // lattice column, p = rho g (column top - z), carried on into the floor below the column.
 // Why these numbers: at rest the capped Papanastasiou term makes the heap a Newtonian fluid of
 // viscosity eta_max (with mu_s = tan 30 deg it creeps nearly as much), whose apex sinks at about
@@ -19,20 +20,24 @@
 // Over a time T the relative creep times the step count is about g tan(slope) H T^2 /
 // (0.375 h^2), independent of eta_max: at fixed resolution a taller heap holds better for the
 // same cost. Measured on the 15 deg heap over 1 s (single-threaded Release, about 0.9 ms a
-// step): eta_max = 2500 / 5000 / 1e4 / 2e4 Pa s take 8k / 17k / 33k / 67k steps (7 / 16 / 27 /
-// 62 s) for a max displacement of 1.0 / 0.57 / 0.32 / 0.17 dx and an apex drop of 8.3 / 4.6 /
-// 2.6 / 1.4% of H. At the Lajeunesse column scale (H = 2 cm, dx = 2 mm) the 33k steps of
-// eta_max = 100 Pa s leave 2.8 dx and 15%; H = 0.3 m with eta_max = 2.25e4 leaves 0.22 dx, 1.8%.
-// Tolerances at rest (15 deg heap; 1 s = 7 sqrt(H/g)): no grain moves more than dx / 2, the
-// apex sinks less than 5% of H, the max speed at 1 s is below 1% of sqrt(g H), the slope
-// changes by less than 1 deg (measured 0.32 dx, 2.6%, 0.4%, 0.0 deg). With mu_s = tan 5 deg
-// the heap collapses (27 dx, 45%, 5 deg) and all four checks fail, as they should.
+// step; with the particle's own pressure, before the averaged pressure, which leaves 0.34 dx
+// and 2.7% at 1e4): eta_max = 2500 / 5000 / 1e4 / 2e4 Pa s take 8k / 17k / 33k / 67k steps
+// (7 / 16 / 27 / 62 s) for a max displacement of 1.0 / 0.57 / 0.32 / 0.17 dx and an apex drop
+// of 8.3 / 4.6 / 2.6 / 1.4% of H. At the Lajeunesse column scale (H = 2 cm, dx = 2 mm) the 33k
+// steps of eta_max = 100 Pa s leave 2.8 dx and 15%; H = 0.3 m with eta_max = 2.25e4 leaves
+// 0.22 dx, 1.8%. Tolerances at rest (15 deg heap; 1 s = 7 sqrt(H/g)): no grain moves more than
+// dx / 2, the apex sinks less than 5% of H, the max speed at 1 s is below 1% of sqrt(g H), the
+// slope changes by less than 1 deg (measured 0.34 dx, 2.7%, 0.4%, 0.0 deg). With
+// mu_s = tan 5 deg the heap collapses (27 dx, 45%, 5 deg) and all four checks fail, as they
+// should.
 // Flowing (45 deg heap, same numerics): the apex drops by more than 25% of H and some grain
-// moves more than 3 dx (measured 38% and 6.4 dx, 15 and 20 times the creep at rest), and the
+// moves more than 3 dx (measured 34% and 5.2 dx, 12 and 15 times the creep at rest), and the
 // final slope lies between half the repose angle and the repose angle + 2 deg (measured
-// 16.4 deg: the collapse overshoots the repose angle and the capped viscosity still creeps).
-// With mu_s = tan 50 deg (no yield at 45 deg) the apex drops 12% and the slope stays at 36 deg;
-// with mu_s = tan 5 deg the slope ends at 7.9 deg: each fails the checks it should.
+// 20.90 deg, the repose angle itself; with the particle's own pressure it overshot to
+// 16.4 deg, and with a plain average of the pressure, without the hydrostatic term, it
+// stopped at 23.1 deg and failed). With mu_s = tan 50 deg (no yield at 45 deg) the apex drops
+// 12% and the slope stays at 36 deg; with mu_s = tan 5 deg the slope ends at 7.9 deg: each
+// fails the checks it should (these two with the particle's own pressure).
 // The slope is that of the symmetric triangle with the grains' cross-section area whose mass
 // has the same median |x| (tan = A / L^2, L = median |x| / (1 - 1/sqrt 2)): robust to the few
 // grains a flow leaves in chains above the surface or spread thin at the toe. It reads

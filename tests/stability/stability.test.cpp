@@ -384,7 +384,7 @@ TEST_CASE("Stability: granular layer at rest with eta_max = 1e6 Pa s in float",
 // 20.9 deg): its free surface has near-zero pressure and shear, with eta_max at the top of its
 // range, 1e6 Pa s, through the implicit viscous stage at the CFL step, over 1 s
 // (7 sqrt(H/g)). Own check: no grain moves more than dx / 20 (measured in the sediment test:
-// 0.0035 dx).
+// 0.0052 dx).
 TEST_CASE("Stability: granular heap below the repose angle with eta_max = 1e6 Pa s",
           "[stability][sediment]") {
   namespace heap = silt::test::heap;

@@ -17,6 +17,8 @@ struct Dynamic {
   using family = silt::family::boundary;
   static constexpr bool in_sph_sums = true;
   static constexpr bool no_slip = false;
+  /// Whether the solver sets the boundary pressure from the fluid (boundary::Extrapolated).
+  static constexpr bool extrapolated_pressure = false;
 
   template <class Scalar>
   [[nodiscard]] Scalar correct_density(Scalar density, Scalar rest_density) const {

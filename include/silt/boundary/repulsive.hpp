@@ -34,6 +34,7 @@ struct Repulsive {
   using fields = detail::TypeList<field::WallNormal>;
   static constexpr bool in_sph_sums = false;
   static constexpr bool no_slip = false;
+  static constexpr bool extrapolated_pressure = false;
 
   double wall_spacing = 0.0;       ///< db, spacing of the wall particles, m
   double still_water_level = 0.0;  ///< elevation of the still free surface, m

@@ -29,14 +29,18 @@ struct DeltaSph {
   template <int Dim, class Scalar>
   [[nodiscard]] Scalar density_rate(const Pair<Dim, Scalar>& pair) const {
     const auto& k = pair.constants;
-    Scalar difference = pair.rho_j - pair.rho_i;
+    const Scalar c_sq = k.sound_speed * k.sound_speed;
+    // c_0^2 (rho_ji - rho^H_ji): written with c_0^2 multiplied through, so that the pair costs
+    // one division (by c_0 rho_j below), not two.
+    Scalar difference = (pair.rho_j - pair.rho_i) * c_sq;
     if (hydrostatic_correction) {
       const Scalar p_hydro = -k.rest_density * k.gravity.dot(pair.r_ij);
-      difference -= p_hydro / (k.sound_speed * k.sound_speed);
+      difference -= p_hydro;
     }
     // r_ji . grad_i W_ij = -r_ij . grad_i W_ij.
-    return static_cast<Scalar>(coefficient) * k.smoothing_length * k.sound_speed * Scalar(2) *
-           difference * (-pair.r_dot_grad()) / (pair.r_sq + k.eta_sq) * pair.m_j / pair.rho_j;
+    return static_cast<Scalar>(coefficient) * k.smoothing_length * Scalar(2) * difference *
+           (-pair.r_dot_grad()) * pair.inverse_distance_sq() * pair.m_j /
+           (k.sound_speed * pair.rho_j);
   }
 
   void validate() const { require_in_range("DeltaSph.coefficient", coefficient, 0.0, 1.0); }

@@ -36,6 +36,9 @@ struct Pair {
 
   /// r_ij . grad_i W_ij (negative inside the support).
   [[nodiscard]] Scalar r_dot_grad() const { return r_ij.dot(grad_w); }
+  /// 1 / (r_ij^2 + 0.01 h^2). Every pair term divides by it; written once here so that the
+  /// compiler computes the division once per pair for all of them.
+  [[nodiscard]] Scalar inverse_distance_sq() const { return Scalar(1) / (r_sq + constants.eta_sq); }
 };
 
 }  // namespace silt

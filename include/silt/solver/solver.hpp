@@ -221,7 +221,7 @@ class Solver {
   /// Computes accelerations and density rates for the current state; returns the stable step.
   Scalar evaluate_rates() {
     update_pressure();
-    if constexpr (Boundary::no_slip) update_wall_velocity();
+    if constexpr (Boundary::no_slip) update_walls();
     if constexpr (gradient_pass) update_velocity_gradient_terms();
     const Scalar dt = force_pass();
     return config_.fixed_time_step > 0 ? static_cast<Scalar>(config_.fixed_time_step) : dt;
@@ -553,11 +553,28 @@ class Solver {
 
   /// Whether each particle stores its own viscosity (a rheology, or several phases).
   static constexpr bool per_particle_eta = multiphase || per_particle_viscosity_v<Viscosity>;
+  /// Whether a single-phase viscosity may hand its rheology the kernel-averaged pressure
+  /// (viscosity::Rheological::averaged_pressure).
+  static constexpr bool averaged_rheology_pressure =
+      !multiphase && requires(const Viscosity& viscosity) {
+    { viscosity.averaged_pressure } -> std::convertible_to<bool>;
+  };
   /// Whether the velocity-gradient pass runs before the force pass.
   static constexpr bool gradient_pass = Turbulence::enabled || per_particle_eta;
 
-  /// Velocity of each boundary particle for the viscous terms (no-slip boundary policies).
-  void update_wall_velocity();
+  /// Kernel-weighted sums over the fluid neighbours f of boundary particle j: weight = sum W_jf,
+  /// velocity = sum v_f W_jf, pressure = sum (pressure(f) + density(f) g . r_jf) W_jf.
+  struct WallSums {
+    Scalar weight = 0;
+    VecType velocity = VecType::Zero();
+    double pressure = 0;
+  };
+  template <class PressureOf, class DensityOf>
+  [[nodiscard]] WallSums wall_sums(Index j, PressureOf&& pressure, DensityOf&& density) const;
+
+  /// Velocity of each boundary particle for the viscous terms (no-slip boundary policies) and,
+  /// with boundary::Extrapolated, its pressure and density from the fluid (Adami et al. 2012).
+  void update_walls();
 
   /// Velocity particle j shows to the viscous terms of its fluid neighbours.
   [[nodiscard]] const VecType& viscous_velocity(Index j) const {

@@ -23,7 +23,7 @@ struct Artificial {
     const Scalar v_dot_r = pair.v_ij.dot(pair.r_ij);
     if (v_dot_r >= Scalar(0)) return Vec<Dim, Scalar>::Zero();
     const auto& k = pair.constants;
-    const Scalar mu = k.smoothing_length * v_dot_r / (pair.r_sq + k.eta_sq);
+    const Scalar mu = k.smoothing_length * v_dot_r * pair.inverse_distance_sq();
     const Scalar rho_mean = Scalar(0.5) * (pair.rho_i + pair.rho_j);
     const Scalar pi_ij = -static_cast<Scalar>(alpha) * k.sound_speed * mu / rho_mean;
     return (-pair.m_j * pi_ij) * pair.grad_w;

@@ -15,9 +15,9 @@ namespace silt::viscosity {
 /// with the harmonic mean eta_ij = 2 eta_i eta_j / (eta_i + eta_j) (paper Eq. 16).
 template <class Scalar>
 [[nodiscard]] inline Scalar morris_coefficient(Scalar eta_ij, Scalar m_j, Scalar rho_i,
-                                               Scalar rho_j, Scalar r_dot_grad, Scalar r_sq,
-                                               Scalar eta_sq) {
-  return m_j * Scalar(2) * eta_ij * r_dot_grad / (rho_i * rho_j * (r_sq + eta_sq));
+                                               Scalar rho_j, Scalar r_dot_grad,
+                                               Scalar inverse_distance_sq) {
+  return m_j * Scalar(2) * eta_ij * r_dot_grad * inverse_distance_sq / (rho_i * rho_j);
 }
 
 /// Harmonic mean of two dynamic viscosities (paper Eq. 16); 0 if either is 0.
@@ -41,7 +41,7 @@ struct Laminar {
     const auto nu = static_cast<Scalar>(kinematic_viscosity);
     const Scalar eta_ij = harmonic_mean(pair.rho_i * nu, pair.rho_j * nu);
     return morris_coefficient(eta_ij, pair.m_j, pair.rho_i, pair.rho_j, pair.r_dot_grad(),
-                              pair.r_sq, pair.constants.eta_sq) *
+                              pair.inverse_distance_sq()) *
            pair.v_ij;
   }
 

@@ -66,6 +66,7 @@ concept BoundaryPolicy = std::is_same_v<typename B::family, family::boundary> &&
     requires(const B& b) {
   { B::in_sph_sums } -> std::convertible_to<bool>;
   { B::no_slip } -> std::convertible_to<bool>;
+  { B::extrapolated_pressure } -> std::convertible_to<bool>;
   b.validate();
 };
 
@@ -138,7 +139,8 @@ struct Composition {
                 "validate()");
   static_assert(BoundaryPolicy<boundary>,
                 "silt::Solver: the boundary policy needs `static constexpr bool in_sph_sums`, "
-                "`static constexpr bool no_slip` and validate()");
+                "`static constexpr bool no_slip`, `static constexpr bool extrapolated_pressure` "
+                "and validate()");
   static_assert(SwitchablePolicy<density_diffusion, family::density_diffusion>,
                 "silt::Solver: the density-diffusion policy needs `static constexpr bool enabled` "
                 "and validate()");

@@ -41,20 +41,13 @@ void Solver<Dim, Policies...>::initialise_at_rest() {
     gauge[i] = weight + 0.5 * layer;
     weight += layer;
   }
-  // Boundary particles: p_w = sum_f (p_f + rho_f g . r_wf) W_wf / sum_f W_wf (Adami et al. 2012).
-  const std::span<const VecType> positions(x.data(), x.size());
-  const Vec<Dim, double> gravity = config_.gravity;
+  // Boundary particles: the fluid's pressure extrapolated through the wall.
   for (Index j = 0; j < static_cast<Index>(particles_.size()); ++j) {
     if (kind[j] == field::Kind::fluid) continue;
-    double weighted = 0, total = 0;
-    cells_.for_each_neighbour(j, positions, [&](Index f, const VecType& r_jf, Scalar r_sq) {
-      if (kind[f] != field::Kind::fluid) return;
-      const double w = static_cast<double>(kernel_.value(std::sqrt(r_sq)));
-      const double rho_f = static_cast<double>(rest_density(phase_of(f)));
-      weighted += w * (gauge[f] + rho_f * gravity.dot(r_jf.template cast<double>()));
-      total += w;
-    });
-    gauge[j] = total > 0 ? std::max(0.0, weighted / total) : 0.0;
+    const WallSums sums = wall_sums(
+        j, [&](Index f) { return gauge[f]; },
+        [&](Index f) { return static_cast<double>(rest_density(phase_of(f))); });
+    gauge[j] = sums.weight > 0 ? std::max(0.0, sums.pressure / sums.weight) : 0.0;
   }
   for (Index i = 0; i < static_cast<Index>(particles_.size()); ++i) {
     const auto& state = eos(phase_of(i));
@@ -65,26 +58,58 @@ void Solver<Dim, Policies...>::initialise_at_rest() {
 
 template <int Dim, class... Policies>
 requires SupportedDim<Dim>
-void Solver<Dim, Policies...>::update_wall_velocity() {
+template <class PressureOf, class DensityOf>
+auto Solver<Dim, Policies...>::wall_sums(Index j, PressureOf&& pressure, DensityOf&& density) const
+    -> WallSums {
   const auto& x = particles_.template get<field::Position>();
   const auto& v = particles_.template get<field::Velocity>();
   const auto& kind = particles_.template get<field::ParticleKind>();
+  const Vec<Dim, double> gravity = config_.gravity;
+  WallSums sums;
+  cells_.for_each_neighbour(
+      j, {x.data(), x.size()}, [&](Index f, const VecType& r_jf, Scalar r_sq) {
+        if (kind[f] != field::Kind::fluid) return;
+        const Scalar w = kernel_.value(std::sqrt(r_sq));
+        sums.weight += w;
+        sums.velocity += w * v[f];
+        // Adami et al. (2012): p_w = sum_f (p_f + rho_f g . r_wf) W_wf / sum_f W_wf.
+        sums.pressure += static_cast<double>(w) *
+                         (pressure(f) + density(f) * gravity.dot(r_jf.template cast<double>()));
+      });
+  return sums;
+}
+
+template <int Dim, class... Policies>
+requires SupportedDim<Dim>
+void Solver<Dim, Policies...>::update_walls() {
+  const auto& v = particles_.template get<field::Velocity>();
+  const auto& kind = particles_.template get<field::ParticleKind>();
   auto& wall_v = particles_.template get<field::WallVelocity>();
-  const std::span<const VecType> positions(x.data(), x.size());
+  auto& rho = particles_.template get<field::Density>();
+  auto& p = particles_.template get<field::Pressure>();
+  auto& p_term = particles_.template get<field::PressureTerm>();
   const auto n = static_cast<std::int64_t>(particles_.size());
+  // Reads only fluid particles' pressure and density, writes only boundary particles'.
 #pragma omp parallel for schedule(static)
   for (std::int64_t jj = 0; jj < n; ++jj) {
     const auto j = static_cast<Index>(jj);
     if (kind[j] == field::Kind::fluid) continue;
-    VecType weighted = VecType::Zero();
-    Scalar weight = 0;
-    cells_.for_each_neighbour(j, positions, [&](Index i, const VecType&, Scalar r_sq) {
-      if (kind[i] != field::Kind::fluid) return;
-      const Scalar w = kernel_.value(std::sqrt(r_sq));
-      weighted += w * v[i];
-      weight += w;
-    });
-    wall_v[j] = weight > 0 ? boundary_.wall_velocity(v[j], VecType(weighted / weight)) : v[j];
+    const WallSums sums = wall_sums(
+        j, [&](Index f) { return static_cast<double>(p[f]); },
+        [&](Index f) { return static_cast<double>(rho[f]); });
+    wall_v[j] = sums.weight > 0
+                    ? boundary_.wall_velocity(v[j], VecType(sums.velocity / sums.weight))
+                    : v[j];
+    if constexpr (Boundary::extrapolated_pressure) {
+      const auto& state = eos(phase_of(j));
+      const Scalar rest = state.template pressure<Scalar>(rest_density(phase_of(j)));
+      const Scalar extrapolated =
+          sums.weight > 0 ? static_cast<Scalar>(sums.pressure / static_cast<double>(sums.weight))
+                          : rest;
+      p[j] = std::max(extrapolated, rest);
+      rho[j] = state.template density<Scalar>(p[j]);
+      p_term[j] = p[j] / (rho[j] * rho[j]);
+    }
   }
 }
 
@@ -96,8 +121,10 @@ void Solver<Dim, Policies...>::update_velocity_gradient_terms() {
   const auto& rho = particles_.template get<field::Density>();
   const auto& m = particles_.template get<field::Mass>();
   const auto& kind = particles_.template get<field::ParticleKind>();
+  const auto& p = particles_.template get<field::Pressure>();
   const std::span<const VecType> positions(x.data(), x.size());
   const auto spacing = static_cast<Scalar>(config_.particle_spacing);
+  const VecType gravity = config_.gravity.template cast<Scalar>();
   const auto n = static_cast<std::int64_t>(particles_.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t ii = 0; ii < n; ++ii) {
@@ -105,6 +132,9 @@ void Solver<Dim, Policies...>::update_velocity_gradient_terms() {
     const bool fluid_i = kind[i] == field::Kind::fluid;
     Mat<Dim, Scalar> grad_u = Mat<Dim, Scalar>::Zero();
     Scalar solid_weight = 0, fluid_weight = 0;  // sums of Eq. 18 (Owen), multi-phase only
+    // Shepard sums of the pressure the rheology sees (Rheological::averaged_pressure).
+    const Scalar self_weight = kernel_.value(Scalar(0)) * m[i] / rho[i];
+    Scalar pressure_sum = self_weight * p[i], weight_sum = self_weight;
     if (fluid_i) {
       cells_.for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
         if constexpr (!Boundary::in_sph_sums) {
@@ -112,7 +142,13 @@ void Solver<Dim, Policies...>::update_velocity_gradient_terms() {
         }
         const Scalar r = std::sqrt(r_sq);
         const VecType grad_w = kernel_.gradient_factor(r) * r_ij;
-        grad_u.noalias() -= (m[j] / rho[j]) * (v[i] - viscous_velocity(j)) * grad_w.transpose();
+        const Scalar volume = m[j] / rho[j];
+        grad_u.noalias() -= volume * (v[i] - viscous_velocity(j)) * grad_w.transpose();
+        if constexpr (averaged_rheology_pressure) {
+          const Scalar w = volume * kernel_.value(r);
+          pressure_sum += w * (p[j] + rho[j] * gravity.dot(r_ij));
+          weight_sum += w;
+        }
         if constexpr (multiphase) {
           if (kind[j] != field::Kind::fluid) return;
           const Scalar w = kernel_.value(r);
@@ -150,9 +186,12 @@ void Solver<Dim, Policies...>::update_velocity_gradient_terms() {
       auto& strain_rate = particles_.template get<field::StrainRate>()[i];
       auto& eta = particles_.template get<field::DynamicViscosity>()[i];
       strain_rate = 0;
-      eta = fluid_i
-                ? viscosity_.particle_viscosity(grad_u, rheology_pressure(i), rho[i], strain_rate)
-                : Scalar(0);
+      Scalar pressure = rheology_pressure(i);
+      if constexpr (averaged_rheology_pressure) {
+        if (viscosity_.averaged_pressure) pressure = pressure_sum / weight_sum;
+      }
+      eta = fluid_i ? viscosity_.particle_viscosity(grad_u, pressure, rho[i], strain_rate)
+                    : Scalar(0);
       if constexpr (stress_form_viscosity_v<Viscosity>) {
         Scalar wall_rate = 0;  // a wall particle's stress from its own gradient (see above)
         const Scalar eta_stress = fluid_i ? eta
@@ -239,7 +278,7 @@ auto Solver<Dim, Policies...>::force_pass() -> Scalar {
       if constexpr (Diffusion::enabled) {
         if (fluid_j && same_phase) drho_i += diffusion_.density_rate(pair);
       }
-      max_mu = std::max(max_mu, std::abs(h * v_ij.dot(r_ij) / (r_sq + k.eta_sq)));
+      max_mu = std::max(max_mu, std::abs(h * v_ij.dot(r_ij) * pair.inverse_distance_sq()));
     });
 
     drho[i] = drho_i;
