@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
-// One full solver step (neighbour rebuild + both predictor-corrector stages) of the water dam
+// One full solver step (neighbour rebuild + both predictor-corrector stages) of the movable-bed
+// dam break of examples/movable_bed_dam_break (BM_MovableBedStep, below) and of the water dam
 // break of examples/water_dam_break: a column L = 1 m wide, 2L high, Arg = L / dx particles
 // across it. The solver is built and advanced 20 untimed steps first (buffers allocated, threads
 // started, particles in cell order); the timed steps then carry on the same flow.
@@ -10,6 +11,7 @@
 #include <cstdint>
 #include <silt/silt.hpp>
 
+#include "../examples/movable_bed_dam_break/movable_bed_dam_break.hpp"
 #include "../examples/water_dam_break/water_dam_break.hpp"
 #ifdef _OPENMP
 #include <omp.h>
@@ -99,8 +101,21 @@ void BM_WaterDamBreakStepSedimentPolicies(benchmark::State& state) {
   time_steps(state, solver);
 }
 
+/// One step of the movable-bed dam break of examples/movable_bed_dam_break (Spinewine 2005) at
+/// dx = 1 / Arg m (Arg = 100: the example's and the paper's 0.01 m), with the example's solver:
+/// two phases, mu(I) sediment, Terzaghi effective pressure, implicit viscous stage. The timed
+/// steps carry on from the 20 untimed ones after the release from rest, so they show the first
+/// moments of the flow (the CG needs fewer iterations than later, when the bed is sheared).
+void BM_MovableBedStep(benchmark::State& state) {
+  silt::examples::MovableBedDamBreak setup;
+  setup.dx = 1.0 / static_cast<double>(state.range(0));
+  auto solver = setup.make_solver<silt::effective_pressure::TerzaghiColumn>();
+  time_steps(state, solver);
+}
+
 }  // namespace
 
+BENCHMARK(BM_MovableBedStep)->Arg(50)->Arg(100)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WaterDamBreakStepSedimentPolicies)
     ->Arg(50)
     ->Arg(100)

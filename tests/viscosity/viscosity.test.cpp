@@ -130,7 +130,7 @@ TEST_CASE("harmonic_mean and morris_coefficient match hand values", "[viscosity]
   CHECK(silt::viscosity::harmonic_mean(2.0f, 3.0f) == Approx(2.4).epsilon(1e-6));
   // m_j 2 eta (r.gradW) / (rho_i rho_j (r^2 + eta^2)) = 0.5 * 2 * 2.4 * (-3) /
   // (1000 * 1100 * 4.04e-4) = -7.2 / 444.4 = -0.016201620.
-  CHECK(silt::viscosity::morris_coefficient(2.4, 0.5, 1000.0, 1100.0, -3.0, 1 / 4.04e-4) ==
+  CHECK(silt::viscosity::morris_coefficient(2.4, 0.5, -3.0, 1 / 4.04e-4, 1 / (1000.0 * 1100.0)) ==
         Approx(-0.0162016201620162).epsilon(1e-12));
 }
 

@@ -30,8 +30,8 @@ struct DeltaSph {
   [[nodiscard]] Scalar density_rate(const Pair<Dim, Scalar>& pair) const {
     const auto& k = pair.constants;
     const Scalar c_sq = k.sound_speed * k.sound_speed;
-    // c_0^2 (rho_ji - rho^H_ji): written with c_0^2 multiplied through, so that the pair costs
-    // one division (by c_0 rho_j below), not two.
+    // c_0^2 (rho_ji - rho^H_ji): written with c_0^2 multiplied through, and m_j / rho_j as
+    // m_j rho_i / (rho_i rho_j), so that the term needs no division of its own.
     Scalar difference = (pair.rho_j - pair.rho_i) * c_sq;
     if (hydrostatic_correction) {
       const Scalar p_hydro = -k.rest_density * k.gravity.dot(pair.r_ij);
@@ -39,8 +39,8 @@ struct DeltaSph {
     }
     // r_ji . grad_i W_ij = -r_ij . grad_i W_ij.
     return static_cast<Scalar>(coefficient) * k.smoothing_length * Scalar(2) * difference *
-           (-pair.r_dot_grad()) * pair.inverse_distance_sq() * pair.m_j /
-           (k.sound_speed * pair.rho_j);
+           (-pair.r_dot_grad()) * pair.inverse_distance_sq() * pair.m_j * pair.rho_i *
+           pair.inverse_density_product() * k.inverse_sound_speed;
   }
 
   void validate() const { require_in_range("DeltaSph.coefficient", coefficient, 0.0, 1.0); }

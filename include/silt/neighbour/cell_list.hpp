@@ -10,6 +10,7 @@
 #include <cmath>
 #include <cstddef>
 #include <limits>
+#include <silt/core/detail/always_inline.hpp>
 #include <silt/core/types.hpp>
 #include <silt/neighbour/detail/axis_stencil.hpp>
 #include <silt/neighbour/detail/scan.hpp>
@@ -111,7 +112,8 @@ class CellList {
   /// r_ij = x_i - x_j (minimum image on periodic axes). `positions` are the sorted positions the
   /// last build saw. Const and thread-safe; visits neighbours in a fixed order.
   template <class F>
-  void for_each_neighbour(Index i, std::span<const VecT> positions, F&& f) const {
+  SILT_ALWAYS_INLINE void for_each_neighbour(Index i, std::span<const VecT> positions,
+                                             F&& f) const {
     visit(i, positions, 0, f);
   }
 
@@ -178,7 +180,8 @@ class CellList {
   /// Neighbours j >= j_first of sorted particle i, in a fixed order: cells z, y, x ascending
   /// (wrapped cells after the others along their axis), particles by slot within each range.
   template <class G>
-  void visit(Index i, std::span<const VecT> positions, Index j_first, G& g) const {
+  SILT_ALWAYS_INLINE void visit(Index i, std::span<const VecT> positions, Index j_first,
+                                G& g) const {
     assert(positions.size() == sorted_cell_.size() && i < positions.size());
     std::array<detail::AxisStencil, Dim> stencil;
     Index cell = sorted_cell_[i];

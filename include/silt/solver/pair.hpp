@@ -16,6 +16,8 @@ struct PairConstants {
   Scalar rest_density;       ///< rho_0, kg/m^3
   Scalar particle_spacing;   ///< dx, m
   Vec<Dim, Scalar> gravity;  ///< m/s^2
+  /// 1 / c_0, s/m (set from sound_speed when left out of the braces)
+  Scalar inverse_sound_speed = Scalar(1) / sound_speed;
 };
 
 /// One pair seen from particle i. r_ij = x_i - x_j, v_ij = v_i - v_j, grad_w = grad_i W_ij.
@@ -39,6 +41,8 @@ struct Pair {
   /// 1 / (r_ij^2 + 0.01 h^2). Every pair term divides by it; written once here so that the
   /// compiler computes the division once per pair for all of them.
   [[nodiscard]] Scalar inverse_distance_sq() const { return Scalar(1) / (r_sq + constants.eta_sq); }
+  /// 1 / (rho_i rho_j), likewise shared (the pressure term with phases, the viscous term).
+  [[nodiscard]] Scalar inverse_density_product() const { return Scalar(1) / (rho_i * rho_j); }
 };
 
 }  // namespace silt

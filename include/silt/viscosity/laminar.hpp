@@ -13,11 +13,13 @@ namespace silt::viscosity {
 /// form of NOTES.md:
 ///   a_i += m_j 2 eta_ij (r_ij . grad_i W_ij) / (rho_i rho_j (r_ij^2 + 0.01 h^2)) v_ij,
 /// with the harmonic mean eta_ij = 2 eta_i eta_j / (eta_i + eta_j) (paper Eq. 16).
+/// Takes 1 / (r_ij^2 + 0.01 h^2) and 1 / (rho_i rho_j) (Pair::inverse_distance_sq,
+/// Pair::inverse_density_product).
 template <class Scalar>
-[[nodiscard]] inline Scalar morris_coefficient(Scalar eta_ij, Scalar m_j, Scalar rho_i,
-                                               Scalar rho_j, Scalar r_dot_grad,
-                                               Scalar inverse_distance_sq) {
-  return m_j * Scalar(2) * eta_ij * r_dot_grad * inverse_distance_sq / (rho_i * rho_j);
+[[nodiscard]] inline Scalar morris_coefficient(Scalar eta_ij, Scalar m_j, Scalar r_dot_grad,
+                                               Scalar inverse_distance_sq,
+                                               Scalar inverse_density_product) {
+  return m_j * Scalar(2) * eta_ij * r_dot_grad * inverse_distance_sq * inverse_density_product;
 }
 
 /// Harmonic mean of two dynamic viscosities (paper Eq. 16); 0 if either is 0.
@@ -40,8 +42,8 @@ struct Laminar {
   [[nodiscard]] Vec<Dim, Scalar> acceleration(const Pair<Dim, Scalar>& pair) const {
     const auto nu = static_cast<Scalar>(kinematic_viscosity);
     const Scalar eta_ij = harmonic_mean(pair.rho_i * nu, pair.rho_j * nu);
-    return morris_coefficient(eta_ij, pair.m_j, pair.rho_i, pair.rho_j, pair.r_dot_grad(),
-                              pair.inverse_distance_sq()) *
+    return morris_coefficient(eta_ij, pair.m_j, pair.r_dot_grad(), pair.inverse_distance_sq(),
+                              pair.inverse_density_product()) *
            pair.v_ij;
   }
 

@@ -54,8 +54,8 @@ struct Rheological {
   template <int Dim, class Scalar>
   [[nodiscard]] Vec<Dim, Scalar> acceleration(const Pair<Dim, Scalar>& pair, Scalar eta_i,
                                               Scalar eta_j) const {
-    return morris_coefficient(harmonic_mean(eta_i, eta_j), pair.m_j, pair.rho_i, pair.rho_j,
-                              pair.r_dot_grad(), pair.inverse_distance_sq()) *
+    return morris_coefficient(harmonic_mean(eta_i, eta_j), pair.m_j, pair.r_dot_grad(),
+                              pair.inverse_distance_sq(), pair.inverse_density_product()) *
            pair.v_ij;
   }
 

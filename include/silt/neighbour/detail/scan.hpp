@@ -4,6 +4,7 @@
 #pragma once
 
 #include <array>
+#include <silt/core/detail/always_inline.hpp>
 #include <silt/core/types.hpp>
 
 namespace silt::neighbour::detail {
@@ -13,8 +14,8 @@ namespace silt::neighbour::detail {
 /// hits (a branch on r_sq < radius_sq is mispredicted for a good part of the candidates, about a
 /// third in a 2D stencil), then g runs on each hit with r_ij recomputed by the same expression.
 template <class VecT, class Scalar, class Offset, class G>
-inline void scan_range(const VecT& xi, const VecT* x, Index begin, Index end, Scalar radius_sq,
-                       const Offset& offset, G& g) {
+SILT_ALWAYS_INLINE void scan_range(const VecT& xi, const VecT* x, Index begin, Index end,
+                                   Scalar radius_sq, const Offset& offset, G& g) {
   constexpr Index chunk = 64;
   std::array<Index, chunk> hits;
   while (begin < end) {

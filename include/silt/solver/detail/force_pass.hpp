@@ -264,7 +264,7 @@ auto Solver<Dim, Policies...>::force_pass() -> Scalar {
       if constexpr (multiphase) {
         // Across a density jump Eq. 6's P/rho^2 form is unstable (a bed of rho_sat = 1890 under
         // water churns within 0.3 s); the form of Colagrossi & Landrini (2003) is not.
-        pressure_term = (p[i] + p[j]) / (rho[i] * rho[j]);
+        pressure_term = (p[i] + p[j]) * pair.inverse_density_product();
         if (!same_phase) pressure_term += phases_.interface_term(p[i], p[j], rho[i], rho[j]);
       } else {
         pressure_term = p_term[i] + p_term[j];  // Eq. 6

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// SILT_ALWAYS_INLINE: for the neighbour scan on the path of every pair loop.
+#pragma once
+
+/// Marks the functions between a pair loop and its per-pair body (the cell list's neighbour
+/// visit and its distance scan), so that the body is inlined into the loop however large the
+/// translation unit is. Without it GCC's unit-growth limits leave them out of line in a program
+/// that instantiates many solver types: bench/accuracy_cost, with about thirty, measured
+/// 10.1 ms per water dam-break step against 7.0 ms for the same solver alone in
+/// bench/solver_step (one thread, L/50).
+#if defined(__GNUC__) || defined(__clang__)
+#define SILT_ALWAYS_INLINE [[gnu::always_inline]] inline
+#else
+#define SILT_ALWAYS_INLINE inline
+#endif
