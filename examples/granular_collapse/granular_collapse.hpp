@@ -84,11 +84,12 @@ struct GranularCollapse {
   /// Cap on the apparent viscosity, Pa s. It sets how fast material that should be at rest
   /// creeps, |gamma_dot| ~ mu_s p / eta_max. With the default implicit viscous stage it costs no
   /// time step; with the explicit one (--viscous-stage explicit) it bounds the step by
-  /// 0.125 h^2 rho_0 / eta_max. Measured at dx = l0/25 to t = 0.6 s (one thread), runout:
-  /// implicit 0.19941 m (5e3 Pa s), 0.20007 (1e4), 0.19962 (2e4), 0.20003 (1e6), each about
-  /// 5860 steps and 10 s, and 0.20007 at 1e4 with the tolerance 1e-9 instead of 1e-8: halving or
-  /// doubling the cap or tightening the solve moves the runout by at most 0.3%. Explicit with
-  /// 50 Pa s: 0.21396 m (7% longer: the resting zones creep) in 8900 steps.
+  /// 0.125 h^2 rho_0 / eta_max. Measured at dx = l0/25 to t = 0.6 s (one thread,
+  /// scripts/accuracy-vs-time.sh), runout: implicit 0.10204 m (5e3 Pa s), 0.10205 (1e4),
+  /// 0.10194 (2e4), each 5687 steps and 16 s, and 0.10205 at 1e4 with the tolerance 1e-9
+  /// instead of 1e-8: halving or doubling the cap or tightening the solve moves the runout by at
+  /// most 0.11%. Explicit: 0.1013 m at 100 and at 1000 Pa s (17800 and 178000 steps), 0.1058 m
+  /// at 10 Pa s (the resting zones creep), 0.1556 m at 1 Pa s.
   double eta_max = 1.0e4;
 
   // Numerics.
