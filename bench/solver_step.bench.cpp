@@ -102,7 +102,7 @@ void BM_WaterDamBreakStepSedimentPolicies(benchmark::State& state) {
 }
 
 /// One step of the movable-bed dam break of examples/movable_bed_dam_break (Spinewine 2005) at
-/// dx = 1 / Arg m (Arg = 100: the example's and the paper's 0.01 m), with the example's solver:
+/// dx = 1 / Arg m (Arg = 40: 0.025 m; 100: the example's and the paper's 0.01 m), with its solver:
 /// two phases, mu(I) sediment, Terzaghi effective pressure, implicit viscous stage. The timed
 /// steps carry on from the 20 untimed ones after the release from rest, so they show the first
 /// moments of the flow (the CG needs fewer iterations than later, when the bed is sheared).
@@ -115,7 +115,7 @@ void BM_MovableBedStep(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_MovableBedStep)->Arg(50)->Arg(100)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MovableBedStep)->Arg(40)->Arg(100)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WaterDamBreakStepSedimentPolicies)
     ->Arg(50)
     ->Arg(100)
