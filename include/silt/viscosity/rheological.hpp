@@ -21,18 +21,20 @@ namespace silt::viscosity {
 /// shear is set by the fluid beside it. The viscous time-step bound uses the rheology's cap
 /// eta_max / rho_0.
 ///
-/// `averaged_pressure` (on by default) hands the rheology the Shepard (normalised kernel)
-/// average of the pressure around particle i in a single-phase solver,
-///   p~_i = sum_j p_j V_j W_ij / sum_j V_j W_ij,  V_j = m_j / rho_j,  j over i itself, its fluid
-///   neighbours and, where boundary particles are in the SPH sums, those,
+/// `averaged_pressure` (on by default) hands the rheology, in a single-phase solver, the
+/// kernel average of the neighbours' pressures carried hydrostatically to particle i,
+///   p~_i = sum_j (p_j + rho_j g . r_ij) V_j W_ij / sum_j V_j W_ij,  V_j = m_j / rho_j,
+///   j over i itself, its fluid neighbours and, where boundary particles are in the SPH sums,
+///   those (the same extrapolation as boundary::Extrapolated's, Adami et al. 2012),
 /// instead of p_i. WCSPH pressure carries particle-scale noise of the order of the hydrostatic
-/// pressure in a thin flowing layer (and turns negative there, where mu(I) gives no friction at
-/// all); the average removes most of it, and a sheet on a wall feels the wall's pressure, which
-/// with boundary::Extrapolated is the weight it carries. The average is exact for a pressure
-/// linear in space over a full kernel; within a support radius of a free surface it leans
-/// towards the deeper (higher) pressures. Measured in the granular collapse (Lajeunesse et al.
-/// 2005, examples/granular_collapse): with it the runout changes by 4.6% from dx = l0/25 to
-/// l0/50, without it by 8.3%. Multi-phase solvers use each particle's own (effective) pressure.
+/// pressure in a thin flowing layer, and turns negative there, where mu(I) gives no friction at
+/// all; the average removes most of it. The g . r_ij term makes it exact at rest even where a
+/// free surface cuts the kernel (tests/viscosity/averaged_pressure: 6e-5 of rho g H; a plain
+/// average reads the deeper, higher pressures there, 2.9% off, and a 45 deg heap then stops
+/// above its repose angle). Measured in the granular collapse (Lajeunesse et al. 2005,
+/// examples/granular_collapse, with boundary::Extrapolated): the runout changes by 1.3% from
+/// dx = l0/25 to l0/50 with it, by 8.3% without it. Multi-phase solvers use each particle's own
+/// (effective) pressure.
 template <class Rheology>
 struct Rheological {
   using family = silt::family::viscosity;
