@@ -22,7 +22,9 @@ namespace silt::boundary {
 /// over wall pressures of 1500-1800 Pa where the weight of the sheet is 20 Pa). Here the wall
 /// pressure follows the fluid it carries, so the fluid rests half a spacing off the wall face.
 /// A boundary particle with no fluid neighbour takes the rest pressure. Costs the same extra
-/// pass over the boundary particles as DynamicNoSlip.
+/// pass over the boundary particles as DynamicNoSlip. Use it with diffusion::DeltaSph: without
+/// density diffusion a layered (odd-even) pressure mode stays under a free surface, 3% of the
+/// local pressure in the tank of tests/solver/hydrostatic.test.cpp.
 struct Extrapolated : DynamicNoSlip {
   static constexpr bool extrapolated_pressure = true;
 };
