@@ -562,14 +562,24 @@ class Solver {
   /// Whether the velocity-gradient pass runs before the force pass.
   static constexpr bool gradient_pass = Turbulence::enabled || per_particle_eta;
 
+  /// The pressure p_j + rho_j g . r_ij of particle j carried hydrostatically to x_i, r_ij =
+  /// x_i - x_j (Adami et al. 2012): what the wall extrapolation and the averaged rheology
+  /// pressure sum.
+  template <class T>
+  [[nodiscard]] static T carried_pressure(T p_j, T rho_j, const Vec<Dim, T>& gravity,
+                                          const Vec<Dim, T>& r_ij) {
+    return p_j + rho_j * gravity.dot(r_ij);
+  }
+
   /// Kernel-weighted sums over the fluid neighbours f of boundary particle j: weight = sum W_jf,
-  /// velocity = sum v_f W_jf, pressure = sum (pressure(f) + density(f) g . r_jf) W_jf.
+  /// velocity = sum v_f W_jf and, if WithPressure, pressure = sum carried_pressure(f -> j) W_jf
+  /// with p_f = pressure(f), rho_f = density(f).
   struct WallSums {
     Scalar weight = 0;
     VecType velocity = VecType::Zero();
     double pressure = 0;
   };
-  template <class PressureOf, class DensityOf>
+  template <bool WithPressure, class PressureOf, class DensityOf>
   [[nodiscard]] WallSums wall_sums(Index j, PressureOf&& pressure, DensityOf&& density) const;
 
   /// Velocity of each boundary particle for the viscous terms (no-slip boundary policies) and,

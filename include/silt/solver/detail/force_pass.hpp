@@ -44,7 +44,7 @@ void Solver<Dim, Policies...>::initialise_at_rest() {
   // Boundary particles: the fluid's pressure extrapolated through the wall.
   for (Index j = 0; j < static_cast<Index>(particles_.size()); ++j) {
     if (kind[j] == field::Kind::fluid) continue;
-    const WallSums sums = wall_sums(
+    const WallSums sums = wall_sums<true>(
         j, [&](Index f) { return gauge[f]; },
         [&](Index f) { return static_cast<double>(rest_density(phase_of(f))); });
     gauge[j] = sums.weight > 0 ? std::max(0.0, sums.pressure / sums.weight) : 0.0;
@@ -58,7 +58,7 @@ void Solver<Dim, Policies...>::initialise_at_rest() {
 
 template <int Dim, class... Policies>
 requires SupportedDim<Dim>
-template <class PressureOf, class DensityOf>
+template <bool WithPressure, class PressureOf, class DensityOf>
 auto Solver<Dim, Policies...>::wall_sums(Index j, PressureOf&& pressure, DensityOf&& density) const
     -> WallSums {
   const auto& x = particles_.template get<field::Position>();
@@ -73,8 +73,10 @@ auto Solver<Dim, Policies...>::wall_sums(Index j, PressureOf&& pressure, Density
         sums.weight += w;
         sums.velocity += w * v[f];
         // Adami et al. (2012): p_w = sum_f (p_f + rho_f g . r_wf) W_wf / sum_f W_wf.
-        sums.pressure += static_cast<double>(w) *
-                         (pressure(f) + density(f) * gravity.dot(r_jf.template cast<double>()));
+        if constexpr (WithPressure)
+          sums.pressure += static_cast<double>(w) *
+                           carried_pressure(pressure(f), density(f), gravity,
+                                            Vec<Dim, double>(r_jf.template cast<double>()));
       });
   return sums;
 }
@@ -94,7 +96,7 @@ void Solver<Dim, Policies...>::update_walls() {
   for (std::int64_t jj = 0; jj < n; ++jj) {
     const auto j = static_cast<Index>(jj);
     if (kind[j] == field::Kind::fluid) continue;
-    const WallSums sums = wall_sums(
+    const WallSums sums = wall_sums<Boundary::extrapolated_pressure>(
         j, [&](Index f) { return static_cast<double>(p[f]); },
         [&](Index f) { return static_cast<double>(rho[f]); });
     wall_v[j] = sums.weight > 0
@@ -146,7 +148,7 @@ void Solver<Dim, Policies...>::update_velocity_gradient_terms() {
         grad_u.noalias() -= volume * (v[i] - viscous_velocity(j)) * grad_w.transpose();
         if constexpr (averaged_rheology_pressure) {
           const Scalar w = volume * kernel_.value(r);
-          pressure_sum += w * (p[j] + rho[j] * gravity.dot(r_ij));
+          pressure_sum += w * carried_pressure(p[j], rho[j], gravity, r_ij);
           weight_sum += w;
         }
         if constexpr (multiphase) {
