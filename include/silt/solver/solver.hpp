@@ -33,6 +33,7 @@
 #include <silt/viscosity/artificial.hpp>
 #include <silt/viscosity/concept.hpp>
 #include <silt/viscous_stage/conjugate_gradient.hpp>
+#include <silt/viscous_stage/row_blocks.hpp>
 #include <span>
 #include <sstream>
 #include <stdexcept>
@@ -613,12 +614,11 @@ class Solver {
 
   /// The implicit viscous stage's matrix, right-hand side, CG work vectors and statistics.
   struct ViscousSystem {
-    std::vector<std::size_t> row_start;  ///< row i's entries: [row_start[i], row_start[i+1])
-    std::vector<Index> column;           ///< neighbour j of each entry (a fluid particle)
-    std::vector<Scalar> weight;          ///< dt w_ij of each entry (the matrix holds -dt w_ij)
-    std::vector<Scalar> diagonal;        ///< m_i + dt sum_j w_ij (1 for boundary rows)
-    std::vector<VecType> rhs;            ///< m_i v*_i + dt sum_walls w_ij v_w (0 for boundary)
-    std::vector<VecType> predicted;      ///< v*, the velocities before the solve
+    /// M + dt K: diagonal m_i + dt sum_j w_ij (1 for boundary rows), and an entry dt w_ij for
+    /// each fluid neighbour j of a fluid particle i (the matrix holds -dt w_ij)
+    viscous_stage::RowBlocks<Dim, Scalar> matrix;
+    std::vector<VecType> rhs;        ///< m_i v*_i + dt sum_walls w_ij v_w (0 for boundary)
+    std::vector<VecType> predicted;  ///< v*, the velocities before the solve
     viscous_stage::CgWorkspace<Dim, Scalar> work;
     struct Statistics {
       std::size_t solves = 0;             ///< CG solves so far

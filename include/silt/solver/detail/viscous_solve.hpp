@@ -31,16 +31,9 @@ void Solver<Dim, Policies...>::solve_viscosity(Scalar dt) {
       }
       const auto report = viscous_stage::conjugate_gradient<Dim, Scalar>(
           [&](std::span<const VecType> in, std::span<VecType> out) {
-#pragma omp parallel for schedule(static)
-            for (std::int64_t ii = 0; ii < n; ++ii) {
-              const auto i = static_cast<std::size_t>(ii);
-              VecType sum = system.diagonal[i] * in[i];
-              for (std::size_t e = system.row_start[i]; e < system.row_start[i + 1]; ++e)
-                sum -= system.weight[e] * in[system.column[e]];
-              out[i] = sum;
-            }
+            system.matrix.multiply(in, out);
           },
-          std::span<const Scalar>(system.diagonal), std::span<const VecType>(system.rhs),
+          std::span<const Scalar>(system.matrix.diagonal), std::span<const VecType>(system.rhs),
           std::span<VecType>(v), viscous_stage_.tolerance, viscous_stage_.max_iterations,
           system.work);
 #pragma omp parallel for schedule(static)
@@ -78,63 +71,48 @@ void Solver<Dim, Policies...>::assemble_viscous_system(Scalar dt) {
   const auto& kind = particles_.template get<field::ParticleKind>();
   const std::span<const VecType> positions(x.data(), x.size());
   const std::size_t count = particles_.size();
-  const auto n = static_cast<std::int64_t>(count);
   const auto is_fluid = [&](Index j) { return kind[j] == field::Kind::fluid; };
-
-  // Rows: the fluid neighbours of each fluid particle (boundary rows stay empty).
-  system.row_start.assign(count + 1, 0);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<Index>(ii);
-    if (!is_fluid(i)) continue;
-    std::size_t entries = 0;
-    cells_.for_each_neighbour(i, positions, [&](Index j, const VecType&, Scalar) {
-      entries += j != i && is_fluid(j) ? 1 : 0;
-    });
-    system.row_start[i + 1] = entries;
-  }
-  for (std::size_t i = 0; i < count; ++i) system.row_start[i + 1] += system.row_start[i];
-  system.column.resize(system.row_start[count]);
-  system.weight.resize(system.row_start[count]);
-  system.diagonal.resize(count);
-  system.rhs.resize(count);
-
   const auto phase_constants = all_pair_constants();
   const VecType unit = VecType::UnitX();
+  auto& matrix = system.matrix;
+  matrix.reset(count);
+  system.rhs.resize(count);
+  // One pass: each block of rows gets the fluid neighbours of its fluid particles (boundary
+  // rows are the identity and have none).
+  const std::int64_t blocks = matrix.block_count();
 #pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<Index>(ii);
-    if (!is_fluid(i)) {
-      system.diagonal[i] = 1;
-      system.rhs[i].setZero();
-      continue;
+  for (std::int64_t b = 0; b < blocks; ++b) {
+    auto& block = matrix.block(b);
+    for (auto i = static_cast<Index>(block.first); i < block.last; ++i) {
+      if (!is_fluid(i)) {
+        matrix.diagonal[i] = 1;
+        system.rhs[i].setZero();
+        block.end_row();
+        continue;
+      }
+      const auto& k = phase_constants[phase_of(i)];
+      Scalar diagonal = m[i];
+      VecType rhs = m[i] * system.predicted[i];
+      cells_.for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
+        const bool fluid_j = is_fluid(j);
+        if constexpr (!Boundary::in_sph_sums) {
+          if (!fluid_j) return;  // repulsive walls carry no viscous term
+        }
+        const VecType grad_w = kernel_.gradient_factor(std::sqrt(r_sq)) * r_ij;
+        // The pair term is c_ij v_ij: its value for v_ij = e_x gives c_ij (<= 0).
+        const Pair<Dim, Scalar> pair{i,      j,      r_ij, r_sq, grad_w, unit,
+                                     rho[i], rho[j], p[i], p[j], m[j],   k};
+        const Scalar w = -dt * m[i] * viscous_pair_acceleration(pair, fluid_j)[0];
+        diagonal += w;
+        if (fluid_j)
+          block.add(j, w);
+        else
+          rhs += w * viscous_velocity(j);
+      });
+      block.end_row();
+      matrix.diagonal[i] = diagonal;
+      system.rhs[i] = rhs;
     }
-    const auto& k = phase_constants[phase_of(i)];
-    Scalar diagonal = m[i];
-    VecType rhs = m[i] * system.predicted[i];
-    std::size_t e = system.row_start[i];
-    cells_.for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
-      if (j == i) return;
-      const bool fluid_j = is_fluid(j);
-      if constexpr (!Boundary::in_sph_sums) {
-        if (!fluid_j) return;  // repulsive walls carry no viscous term
-      }
-      const VecType grad_w = kernel_.gradient_factor(std::sqrt(r_sq)) * r_ij;
-      // The pair term is c_ij v_ij: its value for v_ij = e_x gives c_ij (<= 0).
-      const Pair<Dim, Scalar> pair{i,      j,      r_ij, r_sq, grad_w, unit,
-                                   rho[i], rho[j], p[i], p[j], m[j],   k};
-      const Scalar w = -dt * m[i] * viscous_pair_acceleration(pair, fluid_j)[0];
-      diagonal += w;
-      if (fluid_j) {
-        system.column[e] = j;
-        system.weight[e] = w;
-        ++e;
-      } else {
-        rhs += w * viscous_velocity(j);
-      }
-    });
-    system.diagonal[i] = diagonal;
-    system.rhs[i] = rhs;
   }
 }
 

@@ -1,0 +1,94 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// A sparse matrix over particle vectors, stored by blocks of consecutive rows so that one pass
+/// over the particles fills it in parallel without knowing the row lengths beforehand.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <silt/core/types.hpp>
+#include <span>
+#include <vector>
+
+namespace silt::viscous_stage {
+
+/// A = D - W: D diagonal, W the off-diagonal weights, applied to one Dim-vector per particle.
+/// The rows come in blocks of `rows_per_block`; each block holds its own entries, in row order,
+/// so a thread that fills a block appends as it goes and touches no other block. A refill keeps
+/// every buffer, so once warm it does not allocate. Use:
+/// ```cpp
+/// matrix.reset(n);
+/// #pragma omp parallel for
+/// for (std::int64_t b = 0; b < matrix.block_count(); ++b) {
+///   auto& block = matrix.block(b);
+///   for (std::size_t i = block.first; i < block.last; ++i) {
+///     matrix.diagonal[i] = d_i;
+///     block.add(j, w_ij);  // for each entry of row i, in any fixed order
+///     block.end_row();
+///   }
+/// }
+/// matrix.multiply(in, out);
+/// ```
+template <int Dim, class Scalar>
+class RowBlocks {
+ public:
+  using VecType = Vec<Dim, Scalar>;
+  static constexpr std::size_t rows_per_block = 256;
+
+  /// Rows [first, last) and their entries: row first + r holds [row_start[r], row_start[r + 1]).
+  struct Block {
+    std::size_t first = 0, last = 0;
+    std::vector<std::size_t> row_start;
+    std::vector<Index> column;
+    std::vector<Scalar> weight;
+
+    void add(Index j, Scalar w) {
+      column.push_back(j);
+      weight.push_back(w);
+    }
+    void end_row() { row_start.push_back(column.size()); }
+  };
+
+  std::vector<Scalar> diagonal;  ///< D
+
+  /// n rows, every block emptied.
+  void reset(std::size_t n) {
+    diagonal.resize(n);
+    blocks_.resize((n + rows_per_block - 1) / rows_per_block);
+    for (std::size_t b = 0; b < blocks_.size(); ++b) {
+      Block& block = blocks_[b];
+      block.first = b * rows_per_block;
+      block.last = std::min(n, block.first + rows_per_block);
+      block.row_start.assign(1, 0);
+      block.column.clear();
+      block.weight.clear();
+    }
+  }
+
+  [[nodiscard]] std::int64_t block_count() const {
+    return static_cast<std::int64_t>(blocks_.size());
+  }
+  [[nodiscard]] Block& block(std::int64_t b) { return blocks_[static_cast<std::size_t>(b)]; }
+
+  /// out = A in: out_i = D_i in_i - sum over row i's entries of w_ij in_j.
+  void multiply(std::span<const VecType> in, std::span<VecType> out) const {
+    const std::int64_t blocks = block_count();
+#pragma omp parallel for schedule(static)
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      const Block& block = blocks_[static_cast<std::size_t>(b)];
+      for (std::size_t i = block.first; i < block.last; ++i) {
+        const std::size_t r = i - block.first;
+        VecType sum = diagonal[i] * in[i];
+        for (std::size_t e = block.row_start[r]; e < block.row_start[r + 1]; ++e)
+          sum -= block.weight[e] * in[block.column[e]];
+        out[i] = sum;
+      }
+    }
+  }
+
+ private:
+  std::vector<Block> blocks_;
+};
+
+}  // namespace silt::viscous_stage
