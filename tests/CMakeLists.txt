@@ -42,7 +42,8 @@ set(silt_compile_fail_cases
   "wrong_constructor_argument|a constructor argument is not one of this solver's policies"
   "multiphase_with_eos|name no equation_of_state or viscosity policy beside it"
   "effective_pressure_without_water|an effective-pressure model needs a water phase"
-  "implicit_artificial_viscosity|an implicit viscous stage needs a viscosity linear")
+  "implicit_artificial_viscosity|an implicit viscous stage needs a viscosity linear"
+  "extrapolated_without_no_slip|a boundary policy with extrapolated_pressure must also be no_slip")
 foreach(case IN LISTS silt_compile_fail_cases)
   string(REPLACE "|" ";" case "${case}")
   list(GET case 0 name)

@@ -141,6 +141,9 @@ struct Composition {
                 "silt::Solver: the boundary policy needs `static constexpr bool in_sph_sums`, "
                 "`static constexpr bool no_slip`, `static constexpr bool extrapolated_pressure` "
                 "and validate()");
+  static_assert(!boundary::extrapolated_pressure || boundary::no_slip,
+                "silt::Solver: a boundary policy with extrapolated_pressure must also be no_slip: "
+                "the wall update that extrapolates the pressure runs only for no-slip walls");
   static_assert(SwitchablePolicy<density_diffusion, family::density_diffusion>,
                 "silt::Solver: the density-diffusion policy needs `static constexpr bool enabled` "
                 "and validate()");
