@@ -41,7 +41,7 @@ at(col, t) = (abs($1 - t) < 1e-6) ? column(col) : NaN
 
 do for [t in "0.25 0.5 0.75 1"] {
   set output sprintf("%s/movable_bed_t%s.png", outdir, t)
-  set title sprintf("Dam break on a movable bed at t = %s s %s", t, label)
+  set title sprintf("Dam break on a movable bed at t = %s s%s", t, label eq "" ? "" : ", ".label)
   tt = real(t)
   if (has_fine) {
     plot terzaghi every ::1 using 2:(at(3, tt)) with lines ls 1 title "water, Terzaghi", \

@@ -1,0 +1,226 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: MIT
+# The full-resolution comparisons of docs/validation.md: installs missing Debian build
+# dependencies and gnuplot (as root), configures a Release build with warnings as errors,
+# builds the three benchmark examples and score_profiles, runs every case of validation.md's
+# granular-collapse, movable-bed and submerged-collapse tables, and writes
+#   <out>/validation_tables.md  the three tables, every number from the runs' summary.json
+#                               and, for the movable bed, from score_profiles (R_x, Eq. 35)
+#   <out>/<run>/                each run's outputs (summary.json, profiles.csv, front.csv, ...)
+#   <figures>/granular_collapse_front.png, movable_bed_t{0.25,0.5,0.75,1}.png,
+#   movable_bed_front.png, submerged_collapse_{profiles,front,pore_pressure}.png
+# The page's text is written by hand from these. About 75 minutes on 2 threads of an idle
+# 2-core machine (granular l0/100 about 14 min, the dx = 0.005 m movable bed about 20 min,
+# the 2 mm submerged collapse about 10 min). Works from any current folder.
+#
+# Usage: bash scripts/validation.sh [--quick]
+#   --quick  every run coarse and short (a smoke check of the whole chain, about a minute after
+#            the build); the figures then go under <out>/quick/, not docs/figures.
+# Environment: SILT_BUILD_DIR  build folder, relative to the repository root
+#                              (default: build-validation)
+#              SILT_JOBS       parallel build jobs (default: nproc)
+#              SILT_THREADS    OpenMP threads of each run (default: 2); the results do not
+#                              depend on it, the wall times do
+#              SILT_OUT_DIR    outputs (default: out/validation)
+set -euo pipefail
+
+repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$repo_root"
+# shellcheck source-path=SCRIPTDIR/..
+source scripts/lib/deps.sh
+
+quick=0
+for arg in "$@"; do
+  case "$arg" in
+    --quick) quick=1 ;;
+    -h | --help)
+      sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'
+      exit 0
+      ;;
+    *)
+      echo "validation.sh: unknown argument '$arg' (usage: [--quick])" >&2
+      exit 2
+      ;;
+  esac
+done
+
+build_dir="${SILT_BUILD_DIR:-build-validation}"
+[[ "$build_dir" == /* ]] || build_dir="$repo_root/$build_dir"
+jobs="${SILT_JOBS:-$(nproc)}"
+threads="${SILT_THREADS:-2}"
+out_dir="${SILT_OUT_DIR:-out/validation}"
+[[ "$out_dir" == /* ]] || out_dir="$repo_root/$out_dir"
+if ((quick)); then
+  figure_dir="$out_dir/quick"
+else
+  figure_dir="$repo_root/docs/figures"
+fi
+python=/usr/bin/python3
+start=$(date +%s)
+
+silt_ensure_deps
+extra=()
+command -v gnuplot >/dev/null 2>&1 || extra+=(gnuplot-nox)
+[[ -x "$python" ]] || extra+=(python3)
+if ((${#extra[@]} > 0)); then
+  if ((EUID != 0)); then
+    echo "error: ${extra[*]} not found; as root: apt-get install -y ${extra[*]}" >&2
+    exit 1
+  fi
+  silt_phase "Installing ${extra[*]}"
+  apt-get update
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${extra[@]}"
+fi
+
+silt_phase "Configuring (Release, warnings as errors) in $build_dir"
+cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DSILT_WARNINGS_AS_ERRORS=ON \
+  -DSILT_BUILD_EXAMPLES=ON -DSILT_BUILD_BENCHMARKS=OFF -DSILT_BUILD_TESTS=OFF
+silt_phase "Building the examples with $jobs jobs"
+cmake --build "$build_dir" -j "$jobs" --target granular_collapse movable_bed_dam_break \
+  submerged_collapse score_profiles
+mkdir -p "$out_dir" "$figure_dir"
+export OMP_WAIT_POLICY=passive
+
+# Resolutions and end times; --quick shrinks every run.
+if ((quick)); then
+  gc_dx=(0.0053 0.00265 0.00265) gc_short=(--t-end 0.05)
+  mb_dx=0.05 mb_fine_dx=0.025 mb_t=0.3 mb_fine_t=0.3 mb_explicit_t=0.3
+  sc_dx=(0.006 0.008 0.01) sc_short=(--t-end 0.7)
+else
+  gc_dx=(0.00212 0.00106 0.00053) gc_short=()
+  mb_dx=0.01 mb_fine_dx=0.005 mb_t=1.1 mb_fine_t=0.5 mb_explicit_t=1
+  sc_dx=(0.002 0.003 0.004) sc_short=()
+fi
+
+# run NAME EXAMPLE [FLAGS...]: one run into <out>/NAME.
+run() {
+  local name="$1" example="$2"
+  shift 2
+  silt_phase "$example $* -> $name"
+  "$build_dir/examples/$example" --threads "$threads" --frames-every 0 --quiet \
+    --out "$out_dir/$name" "$@"
+}
+
+# Granular collapse (Lajeunesse et al. 2005): three resolutions, and the gate's share.
+run gc_l0_25 granular_collapse --dx "${gc_dx[0]}" "${gc_short[@]}"
+run gc_l0_50 granular_collapse --dx "${gc_dx[1]}" "${gc_short[@]}"
+run gc_l0_100 granular_collapse --dx "${gc_dx[2]}" "${gc_short[@]}"
+run gc_l0_25_gate_8 granular_collapse --dx "${gc_dx[0]}" --gate-speed 8 "${gc_short[@]}"
+run gc_l0_25_gate_100 granular_collapse --dx "${gc_dx[0]}" --gate-speed 100 "${gc_short[@]}"
+
+# Movable bed (Spinewine 2005): the reference, the other effective-pressure model, the
+# explicit stage with the former cap, and the finer resolution.
+run mb_terzaghi movable_bed_dam_break --dx "$mb_dx" --t-end "$mb_t"
+run mb_fourtakas movable_bed_dam_break --dx "$mb_dx" --t-end "$mb_t" \
+  --effective-pressure fourtakas-rogers
+run mb_explicit_200 movable_bed_dam_break --dx "$mb_dx" --t-end "$mb_explicit_t" \
+  --viscous-stage explicit --eta-max 200
+run mb_terzaghi_fine movable_bed_dam_break --dx "$mb_fine_dx" --t-end "$mb_fine_t"
+
+# Submerged collapse (Rondon et al. 2011, loose): three resolutions, the cap and the stage.
+run sc_2mm submerged_collapse --dx "${sc_dx[0]}" "${sc_short[@]}"
+run sc_3mm submerged_collapse --dx "${sc_dx[1]}" "${sc_short[@]}"
+run sc_4mm submerged_collapse --dx "${sc_dx[2]}" "${sc_short[@]}"
+run sc_4mm_eta_100 submerged_collapse --dx "${sc_dx[2]}" --eta-max 100 "${sc_short[@]}"
+run sc_4mm_implicit submerged_collapse --dx "${sc_dx[2]}" --viscous-stage implicit \
+  "${sc_short[@]}"
+run sc_4mm_implicit_1e4 submerged_collapse --dx "${sc_dx[2]}" --viscous-stage implicit \
+  --eta-max 1e4 "${sc_short[@]}"
+
+silt_phase "Scoring the movable-bed profiles against the reference run (score_profiles)"
+scores="$out_dir/movable_bed_scores.csv"
+printf 'run,column,t,rx\n' >"$scores"
+for name in mb_fourtakas mb_explicit_200 mb_terzaghi_fine; do
+  for column in bed free_surface; do
+    for t in 0.25 0.5 0.75 1; do
+      # A time past the run's end is left out (no profile there).
+      if rx=$("$build_dir/examples/score_profiles" --profiles "$out_dir/$name/profiles.csv" \
+        --reference-profiles "$out_dir/mb_terzaghi/profiles.csv" --time "$t" \
+        --column "$column" 2>/dev/null); then
+        printf '%s,%s,%s,%s\n' "$name" "$column" "$t" "$rx" >>"$scores"
+      fi
+    done
+  done
+done
+
+silt_phase "Writing $out_dir/validation_tables.md"
+"$python" - "$out_dir" "$threads" <<'EOF'
+import csv, json, sys
+
+out, threads = sys.argv[1], sys.argv[2]
+def summary(name):
+    return json.load(open(f"{out}/{name}/summary.json"))
+def g(x, digits=3):
+    return "-" if x is None else f"{x:.{digits}g}"
+lines = [f"Measured by scripts/validation.sh, {threads} thread(s) per run.", ""]
+
+lines += ["## Granular collapse", "",
+          "| run | dx | particles | steps | wall s | runout L | (L - l0)/l0 | stops (s) | final max height |",
+          "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+for name in ["gc_l0_25", "gc_l0_50", "gc_l0_100", "gc_l0_25_gate_8", "gc_l0_25_gate_100"]:
+    s = summary(name)
+    h0 = s["initial_height_m"]
+    lines.append(f'| {name} (gate {s["gate_speed_m_per_s"]:g} m/s) | {s["dx"] * 1000:.3g} mm | '
+                 f'{s["particles"]} | {s["steps"]} | {s["wall_seconds"]:.3g} | '
+                 f'{s["runout_m"]:.5f} m | {s["normalised_runout"]:.3f} | '
+                 f'{g(s["stop_time_s"], 2)} | {s["final_height_m"]:.4f} m '
+                 f'({s["final_height_m"] / h0:.2f} h0) |')
+a = summary("gc_l0_50")
+b = summary("gc_l0_25")
+c = summary("gc_l0_100")
+lines += ["", f'Runout change l0/25 -> l0/50: {abs(a["runout_m"] - b["runout_m"]) / a["runout_m"]:.2%}; '
+          f'l0/50 -> l0/100: {abs(c["runout_m"] - a["runout_m"]) / a["runout_m"]:.2%}.', ""]
+
+scores = {}
+for r in csv.DictReader(open(f"{out}/movable_bed_scores.csv")):
+    scores[(r["run"], r["column"], float(r["t"]))] = float(r["rx"])
+def rx(name, column):
+    return " / ".join(g(scores.get((name, column, t))) for t in [0.25, 0.5, 0.75, 1.0])
+lines += ["## Movable bed (R_x against mb_terzaghi)", "",
+          "| run | particles | steps | wall s | CG iterations (mean) | R_x bed 0.25 / 0.5 / 0.75 / 1 s | R_x free surface 0.25 / 0.5 / 0.75 / 1 s | front at the end | mass error |",
+          "|---|---:|---:|---:|---:|---|---|---|---:|"]
+for name in ["mb_terzaghi", "mb_fourtakas", "mb_explicit_200", "mb_terzaghi_fine"]:
+    s = summary(name)
+    lines.append(f'| {name}: {s.get("effective_pressure", "")}, {s.get("viscous_stage", "")} '
+                 f'{s["eta_max_pa_s"]:g} Pa s, dx = {s["dx"]:g} m, {s["simulated_seconds"]:.2g} s | '
+                 f'{s["particles"]} | {s["steps"]} | {s["wall_seconds"]:.3g} | '
+                 f'{g(s.get("viscous_iterations_mean"))} | '
+                 f'{"0" if name == "mb_terzaghi" else rx(name, "bed")} | '
+                 f'{"0" if name == "mb_terzaghi" else rx(name, "free_surface")} | '
+                 f'{s["final_front_m"]:.3f} m | {g(s["mass_error"], 2)} |')
+
+lines += ["", "## Submerged collapse (against ../shared/data/rondon2011)", "",
+          "| run | particles | steps | wall s | R_x 0.66 / 1.32 / 2 / 4 s | front error max / mean | excess pore pressure at the measured times (model; data) |",
+          "|---|---:|---:|---:|---|---|---|"]
+for name in ["sc_2mm", "sc_3mm", "sc_4mm", "sc_4mm_eta_100", "sc_4mm_implicit",
+             "sc_4mm_implicit_1e4"]:
+    s = summary(name)
+    r = " / ".join(g(s.get(f"rx_t{t}"), 2) for t in ["0.66", "1.32", "2", "4"])
+    times = sorted(k[len("excess_pressure_pa_t"):] for k in s
+                   if k.startswith("excess_pressure_pa_t"))
+    pressure = ", ".join(f'{s["excess_pressure_pa_t" + t]:.0f} ({s["excess_pressure_data_pa_t" + t]:.0f})'
+                         for t in times) + " Pa" if times else "-"
+    lines.append(f'| {name}: {s["viscous_stage"]}, eta_max {s["eta_max_pa_s"]:g} Pa s | '
+                 f'{s["particles"]} | {s["steps"]} | {s["wall_seconds"]:.3g} | {r} | '
+                 f'{g(s["front_error_max"], 2)} / {g(s["front_error_mean"], 2)} | {pressure} |')
+open(f"{out}/validation_tables.md", "w").write("\n".join(lines) + "\n")
+print("\n".join(lines))
+EOF
+
+silt_phase "Plotting into $figure_dir"
+gnuplot -e "files='$out_dir/gc_l0_25/front.csv $out_dir/gc_l0_50/front.csv $out_dir/gc_l0_100/front.csv'" \
+  -e "titles='l0/25 l0/50 l0/100'" -e "out='$figure_dir/granular_collapse_front.png'" \
+  -e "reference='0.053*(1 + 1.2*0.6) + 0*x'" -e "reference_title='law 1.2 a'" \
+  scripts/plot_fronts.gp
+gnuplot -e "terzaghi='$out_dir/mb_terzaghi/profiles.csv'" \
+  -e "fourtakas='$out_dir/mb_fourtakas/profiles.csv'" \
+  -e "fine='$out_dir/mb_terzaghi_fine/profiles.csv'" -e "label='dx = $mb_dx m'" \
+  -e "outdir='$figure_dir'" scripts/plot_movable_bed.gp
+gnuplot -e "files='$out_dir/mb_terzaghi/front.csv $out_dir/mb_fourtakas/front.csv $out_dir/mb_explicit_200/front.csv'" \
+  -e "titles='Terzaghi Fourtakas-Rogers explicit\ 200\ Pa\ s'" \
+  -e "out='$figure_dir/movable_bed_front.png'" -e "reference='3 + 2*sqrt(9.81*0.35)*x'" \
+  -e "reference_title='Ritter (1892)'" -e "xmax=$mb_t" scripts/plot_fronts.gp
+gnuplot -e "run='$out_dir/sc_2mm'" -e "coarse='$out_dir/sc_4mm'" -e "figures='$figure_dir'" \
+  scripts/plot_submerged_collapse.gp
+
+silt_phase "Validation done in $(($(date +%s) - start)) s: $out_dir/validation_tables.md, $figure_dir"
