@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # What accuracy costs in time (docs/accuracy-vs-time.md): installs missing Debian build
-# dependencies and gnuplot (as root), configures a Release build with warnings as errors, builds
-# bench/accuracy_cost and the granular_collapse and submerged_collapse examples, runs the sweep
-# one simulation at a time on one thread, and writes
+# dependencies, gnuplot and python3 (as root), configures a Release build with warnings as
+# errors, builds bench/accuracy_cost and the granular_collapse and submerged_collapse examples,
+# runs the sweep one simulation at a time on one thread, and writes
 #   docs/data/accuracy_vs_time.csv   every run: run (its number in the figure),case,knob,setting,
 #                                    particles,steps,wall_s,error,error_measure,repeats,pareto
 #                                    (1: on its case's Pareto front)
@@ -28,20 +28,7 @@ cd "$repo_root"
 # shellcheck source-path=SCRIPTDIR/..
 source scripts/lib/deps.sh
 
-quick=0
-for arg in "$@"; do
-  case "$arg" in
-    --quick) quick=1 ;;
-    -h | --help)
-      sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'
-      exit 0
-      ;;
-    *)
-      echo "accuracy-vs-time.sh: unknown argument '$arg' (usage: [--quick])" >&2
-      exit 2
-      ;;
-  esac
-done
+silt_parse_quick "${BASH_SOURCE[0]}" "$@"
 
 build_dir="${SILT_BUILD_DIR:-build-accuracy}"
 [[ "$build_dir" == /* ]] || build_dir="$repo_root/$build_dir"
@@ -59,15 +46,7 @@ python=/usr/bin/python3
 sweep_start=$(date +%s)
 
 silt_ensure_deps
-if ! command -v gnuplot >/dev/null 2>&1; then
-  if ((EUID != 0)); then
-    echo "error: gnuplot not found; as root: apt-get install -y gnuplot-nox" >&2
-    exit 1
-  fi
-  silt_phase "Installing gnuplot-nox"
-  apt-get update
-  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends gnuplot-nox
-fi
+silt_ensure_plot_tools
 
 silt_phase "Configuring (Release, warnings as errors) in $build_dir"
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DSILT_WARNINGS_AS_ERRORS=ON \

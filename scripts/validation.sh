@@ -29,20 +29,7 @@ cd "$repo_root"
 # shellcheck source-path=SCRIPTDIR/..
 source scripts/lib/deps.sh
 
-quick=0
-for arg in "$@"; do
-  case "$arg" in
-    --quick) quick=1 ;;
-    -h | --help)
-      sed -n '2,/^set -euo/p' "${BASH_SOURCE[0]}" | sed '$d; s/^# \{0,1\}//'
-      exit 0
-      ;;
-    *)
-      echo "validation.sh: unknown argument '$arg' (usage: [--quick])" >&2
-      exit 2
-      ;;
-  esac
-done
+silt_parse_quick "${BASH_SOURCE[0]}" "$@"
 
 build_dir="${SILT_BUILD_DIR:-build-validation}"
 [[ "$build_dir" == /* ]] || build_dir="$repo_root/$build_dir"
@@ -59,18 +46,7 @@ python=/usr/bin/python3
 start=$(date +%s)
 
 silt_ensure_deps
-extra=()
-command -v gnuplot >/dev/null 2>&1 || extra+=(gnuplot-nox)
-[[ -x "$python" ]] || extra+=(python3)
-if ((${#extra[@]} > 0)); then
-  if ((EUID != 0)); then
-    echo "error: ${extra[*]} not found; as root: apt-get install -y ${extra[*]}" >&2
-    exit 1
-  fi
-  silt_phase "Installing ${extra[*]}"
-  apt-get update
-  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${extra[@]}"
-fi
+silt_ensure_plot_tools
 
 silt_phase "Configuring (Release, warnings as errors) in $build_dir"
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DSILT_WARNINGS_AS_ERRORS=ON \
@@ -79,7 +55,8 @@ silt_phase "Building the examples with $jobs jobs"
 cmake --build "$build_dir" -j "$jobs" --target granular_collapse movable_bed_dam_break \
   submerged_collapse score_profiles
 mkdir -p "$out_dir" "$figure_dir"
-export OMP_WAIT_POLICY=passive
+# OpenMP's default wait policy: OMP_WAIT_POLICY=passive costs about 8 x the time on 2 threads at
+# these particle counts (121 s against 15 s for the granular collapse at l0/25).
 
 # Resolutions and end times; --quick shrinks every run.
 if ((quick)); then
@@ -198,7 +175,7 @@ for name in ["sc_2mm", "sc_3mm", "sc_4mm", "sc_4mm_eta_100", "sc_4mm_implicit",
     r = " / ".join(g(s.get(f"rx_t{t}"), 2) for t in ["0.66", "1.32", "2", "4"])
     times = sorted(k[len("excess_pressure_pa_t"):] for k in s
                    if k.startswith("excess_pressure_pa_t"))
-    pressure = ", ".join(f'{s["excess_pressure_pa_t" + t]:.0f} ({s["excess_pressure_data_pa_t" + t]:.0f})'
+    pressure = ", ".join(f'{round(s["excess_pressure_pa_t" + t])} ({round(s["excess_pressure_data_pa_t" + t])})'
                          for t in times) + " Pa" if times else "-"
     lines.append(f'| {name}: {s["viscous_stage"]}, eta_max {s["eta_max_pa_s"]:g} Pa s | '
                  f'{s["particles"]} | {s["steps"]} | {s["wall_seconds"]:.3g} | {r} | '

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
-# Sourced by scripts/test.sh and scripts/run-main.sh: checks (and as root installs) the Debian
-# packages silt's build needs. Not meant to be run on its own.
+# Sourced by the scripts of scripts/: checks (and as root installs) the Debian packages silt's
+# build needs, and parses the --quick option of the validation and sweep scripts. Not meant to
+# be run on its own.
 
 # Debian 12 packages for: compiler (g++ brings libgomp for OpenMP), build tools, Eigen 3.4,
 # Catch2 2.13 (tests), Google Benchmark (bench/). None of their CMake configs needs pkg-config.
@@ -39,4 +40,45 @@ silt_ensure_deps() {
   silt_phase "Installing ${missing[*]}"
   apt-get update
   DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+# For the scripts that draw figures: gnuplot (from any of Debian's gnuplot packages; gnuplot-nox
+# when there is none) and Debian's /usr/bin/python3. Installs them when root, otherwise prints
+# the command to run and returns 1.
+silt_ensure_plot_tools() {
+  local missing=()
+  command -v gnuplot >/dev/null 2>&1 || missing+=(gnuplot-nox)
+  [[ -x /usr/bin/python3 ]] || missing+=(python3)
+  if ((${#missing[@]} == 0)); then
+    return 0
+  fi
+  if ((EUID != 0)); then
+    echo "error: ${missing[*]} not found; as root: apt-get install -y ${missing[*]}" >&2
+    return 1
+  fi
+  silt_phase "Installing ${missing[*]}"
+  apt-get update
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+}
+
+# silt_parse_quick SCRIPT ARGS...: the arguments of a script whose one option is --quick. Sets
+# quick=1 when it is given (0 otherwise); -h or --help prints SCRIPT's header comment and exits 0;
+# anything else is an error (exit 2).
+silt_parse_quick() {
+  local script="$1" arg
+  shift
+  quick=0
+  for arg in "$@"; do
+    case "$arg" in
+      --quick) quick=1 ;;
+      -h | --help)
+        sed -n '3,/^set -euo/p' "$script" | sed '$d; s/^# \{0,1\}//'
+        exit 0
+        ;;
+      *)
+        echo "$(basename "$script"): unknown argument '$arg' (usage: [--quick])" >&2
+        exit 2
+        ;;
+    esac
+  done
 }
