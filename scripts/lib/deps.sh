@@ -32,33 +32,32 @@ silt_ensure_deps() {
     return 0
   fi
   echo "missing: ${missing[*]}"
+  silt_install "${missing[@]}"
+}
+
+# silt_install PACKAGE...: installs them with apt-get when root, otherwise prints the command to
+# run and returns 1.
+silt_install() {
   if ((EUID != 0)); then
-    echo "error: not root, so not installing them. Run as root:" >&2
-    echo "  apt-get update && apt-get install -y --no-install-recommends ${missing[*]}" >&2
+    echo "error: not root, so not installing $*. Run as root:" >&2
+    echo "  apt-get update && apt-get install -y --no-install-recommends $*" >&2
     return 1
   fi
-  silt_phase "Installing ${missing[*]}"
+  silt_phase "Installing $*"
   apt-get update
-  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
+  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "$@"
 }
 
 # For the scripts that draw figures: gnuplot (from any of Debian's gnuplot packages; gnuplot-nox
-# when there is none) and Debian's /usr/bin/python3. Installs them when root, otherwise prints
-# the command to run and returns 1.
+# when there is none) and Debian's /usr/bin/python3, installed as silt_install does.
 silt_ensure_plot_tools() {
   local missing=()
   command -v gnuplot >/dev/null 2>&1 || missing+=(gnuplot-nox)
   [[ -x /usr/bin/python3 ]] || missing+=(python3)
-  if ((${#missing[@]} == 0)); then
-    return 0
+  if ((${#missing[@]} > 0)); then
+    echo "missing: ${missing[*]}"
+    silt_install "${missing[@]}"
   fi
-  if ((EUID != 0)); then
-    echo "error: ${missing[*]} not found; as root: apt-get install -y ${missing[*]}" >&2
-    return 1
-  fi
-  silt_phase "Installing ${missing[*]}"
-  apt-get update
-  DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends "${missing[@]}"
 }
 
 # silt_parse_quick SCRIPT ARGS...: the arguments of a script whose one option is --quick. Sets
