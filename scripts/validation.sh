@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
 # The full-resolution comparisons of docs/validation.md: installs missing Debian build
-# dependencies and gnuplot (as root), configures a Release build with warnings as errors,
-# builds the three benchmark examples and score_profiles, runs every case of validation.md's
-# granular-collapse, movable-bed and submerged-collapse tables, and writes
+# dependencies, gnuplot and python3 (as root), configures a Release build with warnings as
+# errors, builds the three benchmark examples and score_profiles, runs every case of
+# validation.md's granular-collapse, movable-bed and submerged-collapse tables, and writes
 #   <out>/validation_tables.md  the three tables, every number from the runs' summary.json
 #                               and, for the movable bed, from score_profiles (R_x, Eq. 35)
 #   <out>/<run>/                each run's outputs (summary.json, profiles.csv, front.csv, ...)
