@@ -82,18 +82,20 @@ silt::Scene<2> dam_break_scene(double dx) {
 
 // Positions ordered by particle Id after `steps` steps, as raw bytes.
 template <class Solver>
-std::vector<unsigned char> dam_break_positions(int steps) {
+std::vector<unsigned char> dam_break_positions(int steps, double neighbour_skin = 0.1) {
   const double dx = 0.01;
   const auto scene = dam_break_scene<Solver>(dx);
+  auto config = config_for<2>(dx);
+  config.neighbour_skin = neighbour_skin;
   auto make = [&] {
     if constexpr (std::is_same_v<typename Solver::Boundary, silt::boundary::Repulsive>) {
-      return Solver(config_for<2>(dx), scene, silt::boundary::Repulsive{dx / 2, 0.1, 0.1});
+      return Solver(config, scene, silt::boundary::Repulsive{dx / 2, 0.1, 0.1});
     } else if constexpr (Solver::multiphase) {
       typename Solver::Phases phases;
       phases.sediment_rheology = silt::rheology::materials::spinewine_sand(50);
-      return Solver(config_for<2>(dx), scene, phases);
+      return Solver(config, scene, phases);
     } else {
-      return Solver(config_for<2>(dx), scene);
+      return Solver(config, scene);
     }
   };
   Solver solver = make();
@@ -129,6 +131,22 @@ void check_thread_independence() {
 #else
   SILT_SKIP("built without OpenMP: nothing to compare");
 #endif
+}
+
+/// The neighbour list's skin is a speed knob only: a skin of 0 (the list refilled before every
+/// evaluation), the default and a wide one give bit-identical runs. 150 steps, so that the
+/// column is moving and pairs cross the support within a step (from rest on the lattice, the
+/// pairs at the support's edge carry W = 0 exactly, and a list that missed them would pass).
+template <class Solver>
+void check_skin_independence() {
+  constexpr int steps = 150;
+  const auto reference = dam_break_positions<Solver>(steps, 0.1);
+  for (const double skin : {0.0, 1.0}) {
+    const auto other = dam_break_positions<Solver>(steps, skin);
+    INFO("neighbour_skin = " << skin);
+    REQUIRE(other.size() == reference.size());
+    CHECK(std::memcmp(other.data(), reference.data(), reference.size()) == 0);
+  }
 }
 
 }  // namespace
@@ -309,6 +327,12 @@ TEST_CASE("Solver constructor rejects bad parameters", "[solver][composition][va
   CHECK_THAT(invalid_argument_message([&] { S(config, scene); }), Catch::Contains("cfl"));
   config.cfl = 0.0;
   CHECK_THAT(invalid_argument_message([&] { S(config, scene); }), Catch::Contains("cfl"));
+  config = config_for<2>(dx);
+  for (const double skin : {-0.1, 1.5}) {
+    config.neighbour_skin = skin;
+    CHECK_THAT(invalid_argument_message([&] { S(config, scene); }),
+               Catch::Contains("neighbour_skin"));
+  }
 
   silt::Scene<2> other_spacing(0.005);
   other_spacing.add_fluid_block({P(0, 0), P(0.05, 0.05)});
@@ -385,4 +409,18 @@ TEST_CASE("Results do not depend on the thread count with implicit viscosity",
                    silt::effective_pressure::TerzaghiColumn, silt::viscous_stage::Implicit>>();
   check_thread_independence<silt::Solver<2, silt::viscosity::Laminar, silt::viscous_stage::Implicit,
                                          silt::Precision<float>>>();
+}
+
+TEST_CASE("Results do not depend on the neighbour list's skin", "[solver][composition]") {
+  using Sediment = silt::Solver<2, silt::phase::WaterSediment<silt::rheology::MuI>,
+                                silt::effective_pressure::TerzaghiColumn, silt::diffusion::DeltaSph,
+                                silt::boundary::DynamicNoSlip, silt::viscous_stage::Implicit>;
+  static_assert(Sediment::neighbour_list && Sediment::neighbour_passes == 4);
+  check_skin_independence<Sediment>();
+  using Sps = silt::Solver<2, silt::turbulence::Sps, silt::viscosity::Laminar>;
+  static_assert(Sps::neighbour_list && Sps::neighbour_passes == 2);
+  check_skin_independence<Sps>();
+  // One pass per evaluation: no list, and the knob is inert.
+  static_assert(!silt::Solver<2>::neighbour_list);
+  check_skin_independence<silt::Solver<2>>();
 }

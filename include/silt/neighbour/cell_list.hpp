@@ -129,10 +129,67 @@ class CellList {
 
   /// a - b, each periodic component reduced to its minimum image.
   [[nodiscard]] VecT displacement(const VecT& a, const VecT& b) const {
-    VecT r = a - b;
-    for (int d = 0; d < Dim; ++d)
-      if (config_.periodic[d]) r[d] = detail::minimum_image(r[d], period_[d]);
-    return r;
+    return detail::periodic_displacement(a, b, config_.periodic, period_);
+  }
+
+  /// Most candidate ranges one particle has: per row of cells two runs, one of them split
+  /// around the particle itself.
+  static constexpr int max_candidate_ranges = 4 * (Dim == 2 ? 3 : 9);
+  /// The candidate slots of one particle (see candidate_ranges).
+  struct CandidateRanges {
+    std::array<detail::CandidateRange, max_candidate_ranges> ranges;
+    int count = 0;
+  };
+
+  /// The slots j >= j_first, j != i, in the cells around sorted particle i's cell (its own and
+  /// the adjacent ones, as the last build placed them), in a fixed order: cells z, y, x
+  /// ascending (wrapped cells after the others along their axis), slots ascending within each
+  /// range. A range's `min_image` says its displacements need the periodic minimum image.
+  [[nodiscard]] SILT_ALWAYS_INLINE CandidateRanges candidate_ranges(Index i,
+                                                                    Index j_first = 0) const {
+    assert(i < sorted_cell_.size());
+    std::array<detail::AxisStencil, Dim> stencil;
+    Index cell = sorted_cell_[i];
+    for (int d = 0; d < Dim; ++d) {
+      stencil[d] = detail::axis_stencil(cell % counts_[d], counts_[d], config_.periodic[d]);
+      cell /= counts_[d];
+    }
+    CandidateRanges c;
+    auto add = [&](Index begin, Index end, bool min_image) {
+      if (begin < end) c.ranges[c.count++] = {begin, end, min_image};
+    };
+    // One row of the grid: along x the stencil is one or two contiguous ranges of cells. The
+    // full minimum image only where a periodic wrap is involved; the common interior case is a
+    // plain subtraction.
+    auto add_row = [&](Index row_start, bool row_wraps) {
+      for (int k = 0; k < stencil[0].run_count; ++k) {
+        const detail::AxisRun& run = stencil[0].runs[k];
+        const Index begin = std::max(cell_start_[row_start + run.first], j_first);
+        const Index end = cell_start_[row_start + run.last + 1];
+        const bool min_image = row_wraps || run.wraps || any_outside_;
+        if (begin <= i && i < end) {  // i's own cell: leave i out
+          add(begin, i, min_image);
+          add(i + 1, end, min_image);
+        } else {
+          add(begin, end, min_image);
+        }
+      }
+    };
+    for (int ky = 0; ky < stencil[1].run_count; ++ky) {
+      const detail::AxisRun& ry = stencil[1].runs[ky];
+      for (Index cy = ry.first; cy <= ry.last; ++cy) {
+        if constexpr (Dim == 2) {
+          add_row(cy * counts_[0], ry.wraps);
+        } else {
+          for (int kz = 0; kz < stencil[2].run_count; ++kz) {
+            const detail::AxisRun& rz = stencil[2].runs[kz];
+            for (Index cz = rz.first; cz <= rz.last; ++cz)
+              add_row((cz * counts_[1] + cy) * counts_[0], ry.wraps || rz.wraps);
+          }
+        }
+      }
+    }
+    return c;
   }
 
   /// x mapped into [lower, upper) on periodic axes; other axes unchanged.
@@ -177,61 +234,15 @@ class CellList {
     return static_cast<Index>(s);
   }
 
-  /// Neighbours j >= j_first of sorted particle i, in a fixed order: cells z, y, x ascending
-  /// (wrapped cells after the others along their axis), particles by slot within each range.
+  /// Neighbours j >= j_first of sorted particle i, in the order of candidate_ranges.
   template <class G>
   SILT_ALWAYS_INLINE void visit(Index i, std::span<const VecT> positions, Index j_first,
                                 G& g) const {
     assert(positions.size() == sorted_cell_.size() && i < positions.size());
-    std::array<detail::AxisStencil, Dim> stencil;
-    Index cell = sorted_cell_[i];
-    for (int d = 0; d < Dim; ++d) {
-      stencil[d] = detail::axis_stencil(cell % counts_[d], counts_[d], config_.periodic[d]);
-      cell /= counts_[d];
-    }
-    const VecT xi = positions[i];
-    const VecT* x = positions.data();
-    // One contiguous range of candidates. The full minimum image only where a periodic wrap is
-    // involved; the common interior case is a plain subtraction.
-    auto scan = [&](bool min_image, Index begin, Index end) {
-      if (min_image)
-        detail::scan_range(
-            xi, x, begin, end, radius_sq_,
-            [this](const VecT& a, const VecT& b) { return displacement(a, b); }, g);
-      else
-        detail::scan_range(
-            xi, x, begin, end, radius_sq_,
-            [](const VecT& a, const VecT& b) -> VecT { return a - b; }, g);
-    };
-    // One row of the grid: along x the stencil is one or two contiguous ranges of cells.
-    auto scan_row = [&](Index row_start, bool row_wraps) {
-      for (int k = 0; k < stencil[0].run_count; ++k) {
-        const detail::AxisRun& run = stencil[0].runs[k];
-        const Index begin = std::max(cell_start_[row_start + run.first], j_first);
-        const Index end = cell_start_[row_start + run.last + 1];
-        const bool min_image = row_wraps || run.wraps || any_outside_;
-        if (begin <= i && i < end) {  // i's own cell: leave i out
-          scan(min_image, begin, i);
-          scan(min_image, i + 1, end);
-        } else {
-          scan(min_image, begin, end);
-        }
-      }
-    };
-    for (int ky = 0; ky < stencil[1].run_count; ++ky) {
-      const detail::AxisRun& ry = stencil[1].runs[ky];
-      for (Index cy = ry.first; cy <= ry.last; ++cy) {
-        if constexpr (Dim == 2) {
-          scan_row(cy * counts_[0], ry.wraps);
-        } else {
-          for (int kz = 0; kz < stencil[2].run_count; ++kz) {
-            const detail::AxisRun& rz = stencil[2].runs[kz];
-            for (Index cz = rz.first; cz <= rz.last; ++cz)
-              scan_row((cz * counts_[1] + cy) * counts_[0], ry.wraps || rz.wraps);
-          }
-        }
-      }
-    }
+    const CandidateRanges c = candidate_ranges(i, j_first);
+    detail::scan_ranges(
+        positions[i], positions.data(), c.ranges, c.count, radius_sq_,
+        [this](const VecT& a, const VecT& b) { return displacement(a, b); }, g);
   }
 
   Config config_;

@@ -36,6 +36,11 @@ struct SolverConfig {
   /// A step below this stops the run with SimulationError (a collapsing step means the state
   /// has gone bad), s.
   double min_time_step = 1e-12;
+  /// Skin of the neighbour list, as a fraction of the kernel support radius, [0, 1]. A speed
+  /// knob only: results do not depend on it (the list is refilled whenever a particle has moved
+  /// more than half the skin since the step began). A larger skin means longer lists; 0 refills
+  /// the list before every force evaluation.
+  double neighbour_skin = 0.1;
 
   static Vec<Dim, double> gravity_down() {
     Vec<Dim, double> g = Vec<Dim, double>::Zero();
@@ -50,6 +55,7 @@ struct SolverConfig {
     for (int d = 0; d < Dim; ++d) require_finite("gravity", gravity[d]);
     require_non_negative("fixed_time_step", fixed_time_step);
     require_non_negative("min_time_step", min_time_step);
+    require_in_range("neighbour_skin", neighbour_skin, 0.0, 1.0);
     const bool explicit_domain = ((domain.upper - domain.lower).array() > 0).all();
     for (int d = 0; d < Dim; ++d) {
       for (const auto& [name, open] :

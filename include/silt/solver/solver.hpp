@@ -23,6 +23,7 @@
 #include <silt/kernel/concept.hpp>
 #include <silt/kernel/wendland_c2.hpp>
 #include <silt/neighbour/cell_list.hpp>
+#include <silt/neighbour/verlet_list.hpp>
 #include <silt/phase/water_sediment.hpp>
 #include <silt/scene/scene.hpp>
 #include <silt/solver/config.hpp>
@@ -221,6 +222,7 @@ class Solver {
 
   /// Computes accelerations and density rates for the current state; returns the stable step.
   Scalar evaluate_rates() {
+    refresh_neighbours();
     update_pressure();
     if constexpr (Boundary::no_slip) update_walls();
     if constexpr (gradient_pass) update_velocity_gradient_terms();
@@ -285,10 +287,18 @@ class Solver {
   [[nodiscard]] Scalar rest_density(std::uint8_t phase) const {
     return static_cast<Scalar>(eos(phase).rest_density());
   }
-  /// Bytes held by particle fields and the neighbour grid, per particle.
+  /// Bytes held by the neighbour list (0 where the composition has none).
+  [[nodiscard]] std::size_t neighbour_list_bytes() const {
+    if constexpr (neighbour_list)
+      return neighbours_.memory_bytes();
+    else
+      return 0;
+  }
+  /// Bytes held by particle fields, the neighbour grid and the neighbour list, per particle.
   [[nodiscard]] double bytes_per_particle() const {
     return static_cast<double>(field_bytes_per_particle()) +
-           static_cast<double>(cells_.memory_bytes() + order_.capacity() * sizeof(Index)) /
+           static_cast<double>(cells_.memory_bytes() + neighbour_list_bytes() +
+                               order_.capacity() * sizeof(Index)) /
                static_cast<double>(std::max<std::size_t>(1, size()));
   }
 
@@ -394,7 +404,7 @@ class Solver {
     const double limit = 0.25 * config_.particle_spacing;
     for (Index i = 0; i < static_cast<Index>(particles_.size()); ++i) {
       if (kind[i] != field::Kind::fluid) continue;
-      cells_.for_each_neighbour(i, positions, [&](Index j, const VecType&, Scalar r_sq) {
+      for_each_neighbour(i, positions, [&](Index j, const VecType&, Scalar r_sq) {
         if (!(static_cast<double>(r_sq) < limit * limit)) return;
         std::ostringstream message;
         message << "scene particles " << id[i] << " and " << id[j]
@@ -459,7 +469,8 @@ class Solver {
     fluid_count_ -= dropped;
   }
 
-  /// Sorts particles by cell (counting sort) and carries the persistent fields along.
+  /// Sorts particles by cell (counting sort), carries the persistent fields along and fills
+  /// the neighbour list.
   void rebuild_neighbours() {
     const auto& x = particles_.template get<field::Position>();
     cells_.build(std::span<const VecType>(x.data(), x.size()), order_);
@@ -469,6 +480,26 @@ class Solver {
       else
         column.resize(order_.size());
     });
+    fill_neighbour_list();
+  }
+
+  /// The neighbour list (where the composition has one) from the cells of the last rebuild,
+  /// for the positions now.
+  void fill_neighbour_list() {
+    if constexpr (neighbour_list) {
+      const auto& x = particles_.template get<field::Position>();
+      neighbours_.fill(cells_, std::span<const VecType>(x.data(), x.size()),
+                       static_cast<Scalar>(config_.neighbour_skin) * cells_.support_radius());
+    }
+  }
+
+  /// Refills the neighbour list if a particle has moved more than half its skin since it was
+  /// filled: afterwards every pass sees exactly the neighbours a scan of the cells would give.
+  void refresh_neighbours() {
+    if constexpr (neighbour_list) {
+      const auto& x = particles_.template get<field::Position>();
+      if (!neighbours_.valid(std::span<const VecType>(x.data(), x.size()))) fill_neighbour_list();
+    }
   }
 
   /// column[k] = column[order[k]] through a scratch buffer shared by every field type.
@@ -562,6 +593,27 @@ class Solver {
   };
   /// Whether the velocity-gradient pass runs before the force pass.
   static constexpr bool gradient_pass = Turbulence::enabled || per_particle_eta;
+ public:
+  /// Passes over the neighbours per force evaluation: the force pass, and the velocity-gradient
+  /// pass, the wall pass and the implicit assembly where the composition has them.
+  static constexpr int neighbour_passes =
+      1 + int{gradient_pass} + int{Boundary::no_slip} + int{implicit_viscosity};
+  /// Whether the passes scan a neighbour list (neighbour::VerletList) instead of the cells. Its
+  /// fill costs about one scan of the cells and a scan of it about half of one, so it pays from
+  /// two passes per evaluation; in 2D with h = 2 dx it holds about 55 entries (220 bytes) per
+  /// particle.
+  static constexpr bool neighbour_list = neighbour_passes > 1;
+
+ private:
+  /// Calls f(j, r_ij, r_sq) for each neighbour j of particle i (see CellList::for_each_neighbour).
+  template <class F>
+  SILT_ALWAYS_INLINE void for_each_neighbour(Index i, std::span<const VecType> positions,
+                                             F&& f) const {
+    if constexpr (neighbour_list)
+      neighbours_.for_each_neighbour(i, positions, f);
+    else
+      cells_.for_each_neighbour(i, positions, f);
+  }
 
   /// The pressure p_j + rho_j g . r_ij of particle j carried hydrostatically to x_i, r_ij =
   /// x_i - x_j (Adami et al. 2012): what the wall extrapolation and the averaged rheology
@@ -643,6 +695,10 @@ class Solver {
   [[no_unique_address]] std::conditional_t<implicit_viscosity, ViscousSystem, NoViscousSystem>
       viscous_system_{};
   neighbour::CellList<Dim, Scalar> cells_;
+  struct NoNeighbourList {};
+  /// Every pass's neighbours, from cells_ (where neighbour_list).
+  [[no_unique_address]] std::conditional_t<neighbour_list, neighbour::VerletList<Dim, Scalar>,
+                                           NoNeighbourList> neighbours_;
   Particles particles_;
   std::vector<Index> order_;
   struct alignas(64) ScratchBlock {

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
 #include <silt/core/types.hpp>
 
 namespace silt::neighbour::detail {
@@ -15,6 +16,17 @@ namespace silt::neighbour::detail {
 template <class Scalar>
 [[nodiscard]] inline Scalar minimum_image(Scalar d, Scalar period) {
   return d - period * std::round(d / period);
+}
+
+/// a - b with each component along a periodic axis reduced to its minimum image.
+template <class VecT, std::size_t Dim>
+[[nodiscard]] inline VecT periodic_displacement(const VecT& a, const VecT& b,
+                                                const std::array<bool, Dim>& periodic,
+                                                const VecT& period) {
+  VecT r = a - b;
+  for (std::size_t d = 0; d < Dim; ++d)
+    if (periodic[d]) r[d] = minimum_image(r[d], period[d]);
+  return r;
 }
 
 /// x mapped into [lower, lower + period).

@@ -66,7 +66,7 @@ auto Solver<Dim, Policies...>::wall_sums(Index j, PressureOf&& pressure, Density
   const auto& kind = particles_.template get<field::ParticleKind>();
   const Vec<Dim, double> gravity = config_.gravity;
   WallSums sums;
-  cells_.for_each_neighbour(
+  for_each_neighbour(
       j, {x.data(), x.size()}, [&](Index f, const VecType& r_jf, Scalar r_sq) {
         if (kind[f] != field::Kind::fluid) return;
         const Scalar w = kernel_.value(std::sqrt(r_sq));
@@ -138,7 +138,7 @@ void Solver<Dim, Policies...>::update_velocity_gradient_terms() {
     const Scalar self_weight = kernel_.value(Scalar(0)) * m[i] / rho[i];
     Scalar pressure_sum = self_weight * p[i], weight_sum = self_weight;
     if (fluid_i) {
-      cells_.for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
+      for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
         if constexpr (!Boundary::in_sph_sums) {
           if (kind[j] != field::Kind::fluid) return;
         }
@@ -163,7 +163,7 @@ void Solver<Dim, Policies...>::update_velocity_gradient_terms() {
       // fluid neighbours, renormalised (grad u L^-1, L = -sum_j V_j r_ij (x) grad W_ij) because
       // they fill only half of its kernel.
       Mat<Dim, Scalar> moment = Mat<Dim, Scalar>::Zero();
-      cells_.for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
+      for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
         if (kind[j] != field::Kind::fluid) return;
         const VecType grad_w = kernel_.gradient_factor(std::sqrt(r_sq)) * r_ij;
         const Scalar volume = m[j] / rho[j];
@@ -239,7 +239,7 @@ auto Solver<Dim, Policies...>::force_pass() -> Scalar {
     Scalar drho_i = 0;
     Scalar max_mu = 0;
 
-    cells_.for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
+    for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
       const bool fluid_j = kind[j] == field::Kind::fluid;
       if (!fluid_i && !fluid_j) return;  // wall-wall pairs carry no physics
       const VecType v_ij = v[i] - v[j];

@@ -93,7 +93,7 @@ void Solver<Dim, Policies...>::assemble_viscous_system(Scalar dt) {
       const auto& k = phase_constants[phase_of(i)];
       Scalar diagonal = m[i];
       VecType rhs = m[i] * system.predicted[i];
-      cells_.for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
+      for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
         const bool fluid_j = is_fluid(j);
         if constexpr (!Boundary::in_sph_sums) {
           if (!fluid_j) return;  // repulsive walls carry no viscous term

@@ -1,0 +1,185 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// Neighbour list with a skin (Verlet 1967), filled from a cell list.
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <silt/core/detail/always_inline.hpp>
+#include <silt/core/types.hpp>
+#include <silt/neighbour/cell_list.hpp>
+#include <silt/neighbour/detail/scan.hpp>
+#include <span>
+#include <stdexcept>
+#include <vector>
+#ifdef _OPENMP
+#include <omp.h>
+#endif
+
+namespace silt::neighbour {
+
+/// Each particle's candidates within support_radius + skin, found once by a CellList and then
+/// scanned by every pass until a particle has moved more than skin / 2 (Verlet 1967, Phys. Rev.
+/// 159, 98; Allen & Tildesley 1987, Computer Simulation of Liquids, sec. 5.3.1). Use:
+/// ```cpp
+/// list.fill(cells, x, skin);                      // after cells.build(x, order)
+/// if (!list.valid(x)) list.fill(cells, x, skin);  // before each pass over moved particles
+/// list.for_each_neighbour(i, x, [&](Index j, const Vec<2, double>& r_ij, double r_sq) {});
+/// ```
+/// While valid(), for_each_neighbour visits exactly the neighbours, in exactly the order, with
+/// exactly the r_ij that CellList::for_each_neighbour gives on the cells the list was filled
+/// from: the list only spares the passes the candidates of the adjacent cells that lie far
+/// outside the support (about 60% of them in 2D). The skin changes no result, only how often
+/// the list is refilled.
+template <int Dim, class Scalar>
+requires SupportedDim<Dim> && SupportedScalar<Scalar>
+class VerletList {
+ public:
+  using VecT = Vec<Dim, Scalar>;
+
+  /// Fills the list from `cells`, last built on particles in the order of `positions`: the
+  /// candidates of each particle within cells.support_radius() + skin (skin >= 0). Each thread
+  /// fills the entries of one contiguous slice of particles into a buffer of its own, kept from
+  /// fill to fill. Throws std::invalid_argument for 2^31 particles or more.
+  void fill(const CellList<Dim, Scalar>& cells, std::span<const VecT> positions, Scalar skin) {
+    if (positions.size() >= std::size_t{min_image_bit})
+      throw std::invalid_argument("silt::neighbour::VerletList::fill: 2^31 particles or more");
+    if (!(skin >= 0)) throw std::invalid_argument("silt::neighbour::VerletList::fill: skin < 0");
+    const auto n = static_cast<Index>(positions.size());
+    const Scalar radius = cells.support_radius();
+    radius_sq_ = radius * radius;
+    half_skin_sq_ = Scalar(0.25) * skin * skin;
+    const Scalar list_radius_sq = (radius + skin) * (radius + skin);
+    periodic_ = cells.config().periodic;
+    for (int d = 0; d < Dim; ++d)
+      period_[d] = cells.config().domain.upper[d] - cells.config().domain.lower[d];
+    anchor_.assign(positions.begin(), positions.end());
+    begin_.resize(n);
+    count_.resize(n);
+    wraps_.resize(n);
+#ifdef _OPENMP
+    const int threads = omp_get_max_threads();
+#else
+    const int threads = 1;
+#endif
+    if (chunks_.size() < static_cast<std::size_t>(threads)) chunks_.resize(threads);
+    const VecT* x = positions.data();
+#pragma omp parallel num_threads(threads)
+    {
+#ifdef _OPENMP
+      const auto t = static_cast<std::uint64_t>(omp_get_thread_num());
+      const auto team = static_cast<std::uint64_t>(omp_get_num_threads());
+#else
+      const std::uint64_t t = 0, team = 1;
+#endif
+      const auto first = static_cast<Index>(n * t / team);
+      const auto last = static_cast<Index>(n * (t + 1) / team);
+      std::vector<Index>& chunk = chunks_[t];
+      std::size_t used = 0;
+      for (Index i = first; i < last; ++i) {
+        const std::size_t start = used;
+        const auto c = cells.candidate_ranges(i);
+        const VecT xi = x[i];
+        bool wraps = false;
+        for (int r = 0; r < c.count; ++r) {
+          const detail::CandidateRange& range = c.ranges[r];
+          const std::size_t needed = used + (range.end - range.begin);
+          if (chunk.size() < needed) {  // grow by a quarter: the buffer is kept
+            if (chunk.capacity() < needed) chunk.reserve(needed + needed / 4);
+            chunk.resize(chunk.capacity());
+          }
+          const Index flag = range.min_image ? min_image_bit : 0;
+          // Branch-free, as in detail::scan_ranges: written always, kept if inside.
+          for (Index j = range.begin; j < range.end; ++j) {
+            const VecT d = range.min_image ? offset_min_image(xi, x[j]) : VecT(xi - x[j]);
+            chunk[used] = j | flag;
+            used += static_cast<std::size_t>(d.squaredNorm() < list_radius_sq);
+          }
+          wraps = wraps || range.min_image;
+        }
+        count_[i] = static_cast<Index>(used - start);
+        wraps_[i] = wraps;
+      }
+      // The slice's entries follow one another in the chunk, which has stopped growing.
+      const Index* next = chunk.data();
+      for (Index i = first; i < last; ++i) {
+        begin_[i] = next;
+        next += count_[i];
+      }
+    }
+  }
+
+  /// Whether every particle still lies within skin / 2 of where it was at the last fill (and
+  /// their count is unchanged), so that for_each_neighbour misses no pair within the support.
+  [[nodiscard]] bool valid(std::span<const VecT> positions) const {
+    if (positions.size() != anchor_.size() || begin_.size() != anchor_.size()) return false;
+    const auto n = static_cast<std::int64_t>(positions.size());
+    Scalar max_sq = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_sq)
+    for (std::int64_t i = 0; i < n; ++i)
+      max_sq = std::max(max_sq, offset_min_image(positions[i], anchor_[i]).squaredNorm());
+    return max_sq <= half_skin_sq_;
+  }
+
+  /// Calls f(j, r_ij, r_sq) for every j != i with r_sq = |r_ij|^2 < support_radius^2, r_ij =
+  /// x_i - x_j (minimum image where the cell list used it), in the cell list's order. Const and
+  /// thread-safe.
+  template <class F>
+  SILT_ALWAYS_INLINE void for_each_neighbour(Index i, std::span<const VecT> positions,
+                                             F&& f) const {
+    const Index* entries = begin_[i];
+    const Index count = count_[i];
+    if (wraps_[i])
+      detail::scan_list(positions[i], positions.data(), entries, count, radius_sq_, index_mask,
+                        [this](const VecT& xi, const VecT& xj, Index entry) -> VecT {
+                          if (entry & min_image_bit) return offset_min_image(xi, xj);
+                          return xi - xj;
+                        },
+                        f);
+    else
+      detail::scan_list(
+          positions[i], positions.data(), entries, count, radius_sq_, index_mask,
+          [](const VecT& xi, const VecT& xj, Index) -> VecT { return xi - xj; }, f);
+  }
+
+  /// Entries of the list: the candidate pairs within support_radius + skin, each counted from
+  /// both sides.
+  [[nodiscard]] std::size_t entry_count() const {
+    std::size_t total = 0;
+    for (const Index count : count_) total += count;
+    return total;
+  }
+
+  /// Bytes held by this object, buffers included.
+  [[nodiscard]] std::size_t memory_bytes() const {
+    std::size_t bytes = sizeof(*this) + chunks_.capacity() * sizeof(chunks_[0]);
+    for (const auto& chunk : chunks_) bytes += chunk.capacity() * sizeof(Index);
+    return bytes + begin_.capacity() * sizeof(const Index*) + count_.capacity() * sizeof(Index) +
+           wraps_.capacity() + anchor_.capacity() * sizeof(VecT);
+  }
+
+ private:
+  static constexpr Index min_image_bit = Index{1} << 31;
+  static constexpr Index index_mask = min_image_bit - 1;
+
+  [[nodiscard]] VecT offset_min_image(const VecT& a, const VecT& b) const {
+    return detail::periodic_displacement(a, b, periodic_, period_);
+  }
+
+  Scalar radius_sq_ = 0;
+  Scalar half_skin_sq_ = 0;
+  std::array<bool, Dim> periodic_{};
+  VecT period_ = VecT::Zero();
+  std::vector<const Index*> begin_;   ///< particle i's entries: begin_[i][0, count_[i])
+  std::vector<Index> count_;
+  std::vector<unsigned char> wraps_;  ///< whether particle i has an entry with min_image_bit
+  std::vector<VecT> anchor_;          ///< positions at the last fill
+  /// the entries, candidate slots with min_image_bit set where they need the image: one
+  /// buffer per thread, kept from fill to fill
+  std::vector<std::vector<Index>> chunks_;
+};
+
+}  // namespace silt::neighbour
