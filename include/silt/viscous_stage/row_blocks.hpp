@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <silt/core/types.hpp>
@@ -71,18 +72,27 @@ class RowBlocks {
   }
   [[nodiscard]] Block& block(std::int64_t b) { return blocks_[static_cast<std::size_t>(b)]; }
 
-  /// out = A in: out_i = D_i in_i - sum over row i's entries of w_ij in_j.
+  /// out = A in: out_i = D_i in_i - sum over row i's entries of w_ij in_j. The row sum runs
+  /// in four interleaved partial sums (entries e, e + 4, ...; then (s0 + s1) + (s2 + s3)): one
+  /// running sum waits on its own last addition at every entry, and this product is most of the
+  /// CG's time.
   void multiply(std::span<const VecType> in, std::span<VecType> out) const {
     const std::int64_t blocks = block_count();
 #pragma omp parallel for schedule(static)
     for (std::int64_t b = 0; b < blocks; ++b) {
       const Block& block = blocks_[static_cast<std::size_t>(b)];
+      const Index* column = block.column.data();
+      const Scalar* weight = block.weight.data();
       for (std::size_t i = block.first; i < block.last; ++i) {
         const std::size_t r = i - block.first;
-        VecType sum = diagonal[i] * in[i];
-        for (std::size_t e = block.row_start[r]; e < block.row_start[r + 1]; ++e)
-          sum -= block.weight[e] * in[block.column[e]];
-        out[i] = sum;
+        std::size_t e = block.row_start[r];
+        const std::size_t end = block.row_start[r + 1];
+        std::array<VecType, 4> sum{VecType::Zero(), VecType::Zero(), VecType::Zero(),
+                                   VecType::Zero()};
+        for (; e + 4 <= end; e += 4)
+          for (int k = 0; k < 4; ++k) sum[k] += weight[e + k] * in[column[e + k]];
+        for (int k = 0; e < end; ++e, ++k) sum[k] += weight[e] * in[column[e]];
+        out[i] = diagonal[i] * in[i] - ((sum[0] + sum[1]) + (sum[2] + sum[3]));
       }
     }
   }
