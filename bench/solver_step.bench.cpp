@@ -69,6 +69,15 @@ void BM_WaterDamBreakStep(benchmark::State& state) {
   time_steps(state, solver);
 }
 
+/// The example's solver at h = Arg2 / 10 dx instead of its 2 dx: what the neighbour count
+/// (about 50 per particle at 2 dx, 21 at 1.3 dx) costs. Beside BM_MinimalKernelStep's same Args.
+void BM_WaterDamBreakStepSmoothing(benchmark::State& state) {
+  WaterDamBreak setup = make_setup(state);
+  setup.smoothing_ratio = 0.1 * static_cast<double>(state.range(1));
+  auto solver = setup.make_solver();
+  time_steps(state, solver);
+}
+
 void BM_WaterDamBreakStepFloat(benchmark::State& state) {
   auto solver = make_dam_break_solver<FloatSolver>(make_setup(state));
   time_steps(state, solver);
@@ -125,6 +134,10 @@ BENCHMARK(BM_WaterDamBreakStep)
     ->Arg(25)
     ->Arg(50)
     ->Arg(100)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_WaterDamBreakStepSmoothing)
+    ->Args({100, 13})
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WaterDamBreakStepFloat)

@@ -23,6 +23,7 @@
 #include <silt/kernel/quintic_spline.hpp>
 #include <silt/kernel/wendland_c2.hpp>
 #include <silt/neighbour/cell_list.hpp>
+#include <silt/neighbour/verlet_list.hpp>
 #include <silt/phase/single.hpp>
 #include <silt/phase/water_sediment.hpp>
 #include <silt/rheology/bingham.hpp>

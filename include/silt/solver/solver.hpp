@@ -64,7 +64,9 @@ namespace silt {
 /// optional passes (the velocity-gradient pass of SPS, the diffusion term) are compiled in only
 /// when their policy is named. All particle and pair loops run under OpenMP; every particle
 /// gathers over its own neighbours in a fixed order, so results do not depend on the thread
-/// count.
+/// count. The passes find the neighbours in a cell list rebuilt every step; a composition with
+/// several passes per force evaluation scans a Verlet list filled from it instead
+/// (neighbour_list), which visits exactly the same neighbours in the same order.
 template <int Dim, class... Policies>
 requires SupportedDim<Dim>
 class Solver {
