@@ -9,9 +9,9 @@
 #   <out>/<run>/                each run's outputs (summary.json, profiles.csv, front.csv, ...)
 #   <figures>/granular_collapse_front.png, movable_bed_t{0.25,0.5,0.75,1}.png,
 #   movable_bed_front.png, submerged_collapse_{profiles,front,pore_pressure}.png
-# The page's text is written by hand from these. About 80 minutes on 2 threads of an idle
-# 2-core machine (granular l0/100 about 16 min, the dx = 0.005 m movable bed about 25 min,
-# the 2 mm submerged collapse about 9 min). Works from any current folder.
+# The page's text is written by hand from these. About 52 minutes on 2 threads of an idle
+# 2-core machine (granular l0/100 about 10 min, the dx = 0.005 m movable bed about 16 min,
+# the 2 mm submerged collapse about 7 min). Works from any current folder.
 #
 # Usage: bash scripts/validation.sh [--quick]
 #   --quick  every run coarse and short (a smoke check of the whole chain, about a minute after
