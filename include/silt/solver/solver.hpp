@@ -602,8 +602,8 @@ class Solver {
       1 + int{gradient_pass} + int{Boundary::no_slip} + int{implicit_viscosity};
   /// Whether the passes scan a neighbour list (neighbour::VerletList) instead of the cells. Its
   /// fill costs about one scan of the cells and a scan of it about half of one, so it pays from
-  /// two passes per evaluation; in 2D with h = 2 dx it holds about 55 entries (220 bytes) per
-  /// particle.
+  /// two passes per evaluation; in 2D with h = 2 dx it holds about 55 entries per particle,
+  /// 270-290 bytes with its bookkeeping (bytes_per_particle() counts them).
   static constexpr bool neighbour_list = neighbour_passes > 1;
 
  private:
