@@ -192,6 +192,22 @@ TEST_CASE("VerletList holds the candidates within the support plus the skin", "[
   CHECK(list.valid(std::span<const silt::Vec<2, double>>(setup.x)));
 }
 
+TEST_CASE("A copy of a VerletList reads its own entries", "[neighbour]") {
+  Setup<2, double> setup({true, false}, 5);
+  VerletList<2, double> list;
+  list.fill(setup.cells, setup.x, 0.3);
+  const auto expected = setup.from_cells();
+  VerletList<2, double> copy(list);
+  VerletList<2, double> assigned;
+  assigned = list;
+  // Refill the original from other positions, then destroy it: the copies must not notice.
+  Setup<2, double> other({true, false}, 6);
+  list.fill(other.cells, other.x, 0.3);
+  list = VerletList<2, double>();
+  CHECK(same_visits(setup.from_list(copy), expected));
+  CHECK(same_visits(setup.from_list(assigned), expected));
+}
+
 TEST_CASE("VerletList rejects a negative skin", "[neighbour]") {
   Setup<2, double> setup({false, false}, 3);
   VerletList<2, double> list;

@@ -40,6 +40,29 @@ class VerletList {
  public:
   using VecT = Vec<Dim, Scalar>;
 
+  VerletList() = default;
+  VerletList(VerletList&&) noexcept = default;
+  VerletList& operator=(VerletList&&) noexcept = default;
+  ~VerletList() = default;
+  /// A copy points into its own buffers (begin_ holds pointers into chunks_).
+  VerletList(const VerletList& other)
+      : radius_sq_(other.radius_sq_),
+        half_skin_sq_(other.half_skin_sq_),
+        periodic_(other.periodic_),
+        period_(other.period_),
+        begin_(other.begin_),
+        count_(other.count_),
+        wraps_(other.wraps_),
+        anchor_(other.anchor_),
+        chunks_(other.chunks_),
+        slices_(other.slices_) {
+    rebind();
+  }
+  VerletList& operator=(const VerletList& other) {
+    if (this != &other) *this = VerletList(other);
+    return *this;
+  }
+
   /// Fills the list from `cells`, last built on particles in the order of `positions`: the
   /// candidates of each particle within cells.support_radius() + skin (skin >= 0). Each thread
   /// fills the entries of one contiguous slice of particles into a buffer of its own, kept from
@@ -67,6 +90,7 @@ class VerletList {
 #endif
     if (chunks_.size() < static_cast<std::size_t>(threads)) chunks_.resize(threads);
     const VecT* x = positions.data();
+    std::uint64_t slices = 1;
 #pragma omp parallel num_threads(threads)
     {
 #ifdef _OPENMP
@@ -75,6 +99,7 @@ class VerletList {
 #else
       const std::uint64_t t = 0, team = 1;
 #endif
+      if (t == 0) slices = team;
       const auto first = static_cast<Index>(n * t / team);
       const auto last = static_cast<Index>(n * (t + 1) / team);
       std::vector<Index>& chunk = chunks_[t];
@@ -103,13 +128,10 @@ class VerletList {
         count_[i] = static_cast<Index>(used - start);
         wraps_[i] = wraps;
       }
-      // The slice's entries follow one another in the chunk, which has stopped growing.
-      const Index* next = chunk.data();
-      for (Index i = first; i < last; ++i) {
-        begin_[i] = next;
-        next += count_[i];
-      }
     }
+    slices_.resize(slices + 1);
+    for (std::uint64_t k = 0; k <= slices; ++k) slices_[k] = static_cast<Index>(n * k / slices);
+    rebind();
   }
 
   /// Whether every particle still lies within skin / 2 of where it was at the last fill (and
@@ -169,6 +191,17 @@ class VerletList {
     return detail::periodic_displacement(a, b, periodic_, period_);
   }
 
+  /// begin_ from count_: slice k's entries follow one another in chunk k.
+  void rebind() {
+    for (std::size_t k = 0; k + 1 < slices_.size(); ++k) {
+      const Index* next = chunks_[k].data();
+      for (Index i = slices_[k]; i < slices_[k + 1]; ++i) {
+        begin_[i] = next;
+        next += count_[i];
+      }
+    }
+  }
+
   Scalar radius_sq_ = 0;
   Scalar half_skin_sq_ = 0;
   std::array<bool, Dim> periodic_{};
@@ -180,6 +213,7 @@ class VerletList {
   /// the entries, candidate slots with min_image_bit set where they need the image: one
   /// buffer per thread, kept from fill to fill
   std::vector<std::vector<Index>> chunks_;
+  std::vector<Index> slices_;  ///< chunk k holds the entries of particles [slices[k], slices[k+1])
 };
 
 }  // namespace silt::neighbour
