@@ -193,7 +193,8 @@ class MinimalDamBreak {
 
 template <class T>
 void BM_MinimalKernelStep(benchmark::State& state) {
-  MinimalDamBreak<T> sim(static_cast<int>(state.range(0)), 0.1 * static_cast<double>(state.range(1)));
+  MinimalDamBreak<T> sim(static_cast<int>(state.range(0)),
+                         0.1 * static_cast<double>(state.range(1)));
   const T start = sim.front();
   for (int k = 0; k < 20; ++k) sim.step();
   for (auto _ : state) sim.step();

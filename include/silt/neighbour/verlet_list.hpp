@@ -155,12 +155,13 @@ class VerletList {
     const Index* entries = begin_[i];
     const Index count = count_[i];
     if (wraps_[i])
-      detail::scan_list(positions[i], positions.data(), entries, count, radius_sq_, index_mask,
-                        [this](const VecT& xi, const VecT& xj, Index entry) -> VecT {
-                          if (entry & min_image_bit) return offset_min_image(xi, xj);
-                          return xi - xj;
-                        },
-                        f);
+      detail::scan_list(
+          positions[i], positions.data(), entries, count, radius_sq_, index_mask,
+          [this](const VecT& xi, const VecT& xj, Index entry) -> VecT {
+            if (entry & min_image_bit) return offset_min_image(xi, xj);
+            return xi - xj;
+          },
+          f);
     else
       detail::scan_list(
           positions[i], positions.data(), entries, count, radius_sq_, index_mask,
@@ -206,7 +207,7 @@ class VerletList {
   Scalar half_skin_sq_ = 0;
   std::array<bool, Dim> periodic_{};
   VecT period_ = VecT::Zero();
-  std::vector<const Index*> begin_;   ///< particle i's entries: begin_[i][0, count_[i])
+  std::vector<const Index*> begin_;  ///< particle i's entries: begin_[i][0, count_[i])
   std::vector<Index> count_;
   std::vector<unsigned char> wraps_;  ///< whether particle i has an entry with min_image_bit
   std::vector<VecT> anchor_;          ///< positions at the last fill

@@ -595,6 +595,7 @@ class Solver {
   };
   /// Whether the velocity-gradient pass runs before the force pass.
   static constexpr bool gradient_pass = Turbulence::enabled || per_particle_eta;
+
  public:
   /// Passes over the neighbours per force evaluation: the force pass, and the velocity-gradient
   /// pass, the wall pass and the implicit assembly where the composition has them.
@@ -700,7 +701,8 @@ class Solver {
   struct NoNeighbourList {};
   /// Every pass's neighbours, from cells_ (where neighbour_list).
   [[no_unique_address]] std::conditional_t<neighbour_list, neighbour::VerletList<Dim, Scalar>,
-                                           NoNeighbourList> neighbours_;
+                                           NoNeighbourList>
+      neighbours_;
   Particles particles_;
   std::vector<Index> order_;
   struct alignas(64) ScratchBlock {

@@ -66,18 +66,17 @@ auto Solver<Dim, Policies...>::wall_sums(Index j, PressureOf&& pressure, Density
   const auto& kind = particles_.template get<field::ParticleKind>();
   const Vec<Dim, double> gravity = config_.gravity;
   WallSums sums;
-  for_each_neighbour(
-      j, {x.data(), x.size()}, [&](Index f, const VecType& r_jf, Scalar r_sq) {
-        if (kind[f] != field::Kind::fluid) return;
-        const Scalar w = kernel_.value(std::sqrt(r_sq));
-        sums.weight += w;
-        sums.velocity += w * v[f];
-        // Adami et al. (2012): p_w = sum_f (p_f + rho_f g . r_wf) W_wf / sum_f W_wf.
-        if constexpr (WithPressure)
-          sums.pressure += static_cast<double>(w) *
-                           carried_pressure(pressure(f), density(f), gravity,
-                                            Vec<Dim, double>(r_jf.template cast<double>()));
-      });
+  for_each_neighbour(j, {x.data(), x.size()}, [&](Index f, const VecType& r_jf, Scalar r_sq) {
+    if (kind[f] != field::Kind::fluid) return;
+    const Scalar w = kernel_.value(std::sqrt(r_sq));
+    sums.weight += w;
+    sums.velocity += w * v[f];
+    // Adami et al. (2012): p_w = sum_f (p_f + rho_f g . r_wf) W_wf / sum_f W_wf.
+    if constexpr (WithPressure)
+      sums.pressure +=
+          static_cast<double>(w) * carried_pressure(pressure(f), density(f), gravity,
+                                                    Vec<Dim, double>(r_jf.template cast<double>()));
+  });
   return sums;
 }
 
