@@ -126,19 +126,20 @@ class MinimalDamBreak {
     for (std::size_t i = 0; i < n; ++i) ++start_[(cell_[i] = cell_of(x_[i], y_[i])) + 1];
     std::partial_sum(start_.begin(), start_.end(), start_.begin());
     order_.resize(n);
-    std::vector<int> next(start_.begin(), start_.end() - 1);
-    for (std::size_t i = 0; i < n; ++i) order_[next[cell_[i]]++] = static_cast<std::uint32_t>(i);
-    for (auto* a : {&x_, &y_, &u_, &w_, &rho_}) gather(*a);
-    gather(wall_);
+    next_.assign(start_.begin(), start_.end() - 1);
+    for (std::size_t i = 0; i < n; ++i) order_[next_[cell_[i]]++] = static_cast<std::uint32_t>(i);
+    for (auto* a : {&x_, &y_, &u_, &w_, &rho_}) gather(*a, scratch_);
+    gather(wall_, wall_scratch_);
     for (std::size_t k = 0; k < n; ++k) cell_[k] = cell_of(x_[k], y_[k]);
     for (auto* a : {&x0_, &y0_, &u0_, &w0_, &rho0_s_, &p_, &ax_, &ay_, &drho_}) a->resize(n);
   }
 
+  /// a[k] = a[order_[k]] through `buffer` (kept between steps, so no step allocates).
   template <class V>
-  void gather(std::vector<V>& a) {
-    std::vector<V> b(a.size());
-    for (std::size_t k = 0; k < a.size(); ++k) b[k] = a[order_[k]];
-    a.swap(b);
+  void gather(std::vector<V>& a, std::vector<V>& buffer) {
+    buffer.resize(a.size());
+    for (std::size_t k = 0; k < a.size(); ++k) buffer[k] = a[order_[k]];
+    a.swap(buffer);
   }
 
   /// Pressure, then accelerations and density rates in one pass over the 3 x 3 cells.
@@ -185,9 +186,9 @@ class MinimalDamBreak {
   T rho0_ = 1000, h_, support_, c0_, B_, mass_, dt_, gnorm_;
   T lower_x_, lower_y_, inv_cell_x_, inv_cell_y_;
   int nx_, ny_;
-  std::vector<T> x_, y_, u_, w_, rho_, x0_, y0_, u0_, w0_, rho0_s_, p_, ax_, ay_, drho_;
-  std::vector<unsigned char> wall_;
-  std::vector<int> start_, cell_;
+  std::vector<T> x_, y_, u_, w_, rho_, x0_, y0_, u0_, w0_, rho0_s_, p_, ax_, ay_, drho_, scratch_;
+  std::vector<unsigned char> wall_, wall_scratch_;
+  std::vector<int> start_, cell_, next_;
   std::vector<std::uint32_t> order_;
 };
 
