@@ -117,14 +117,42 @@ class CellList {
     visit(i, positions, 0, f);
   }
 
+  /// Calls f(j, r_ij, r_sq) as for_each_neighbour, for the neighbours j > i only: over all i,
+  /// each unordered pair once. They lie in i's slab and the next (see slab_colour).
+  template <class F>
+  SILT_ALWAYS_INLINE void for_each_later_neighbour(Index i, std::span<const VecT> positions,
+                                                   F&& f) const {
+    visit(i, positions, i + 1, f);
+  }
+
   /// Calls f(i, j, r_ij, r_sq) once for every unordered pair i < j within the support radius.
   template <class F>
   void for_each_pair(std::span<const VecT> positions, F&& f) const {
     const auto n = static_cast<Index>(positions.size());
     for (Index i = 0; i < n; ++i) {
       auto g = [&](Index j, const VecT& r, Scalar r_sq) { f(i, j, r, r_sq); };
-      visit(i, positions, i + 1, g);
+      for_each_later_neighbour(i, positions, g);
     }
+  }
+
+  /// Slabs: the cells that share their coordinate along the last axis (rows of cells in 2D,
+  /// planes in 3D). Slab s holds the sorted slots [slab_begin(s), slab_begin(s + 1)).
+  [[nodiscard]] Index slab_count() const { return counts_[Dim - 1]; }
+  [[nodiscard]] Index slab_begin(Index s) const {
+    assert(s <= slab_count());
+    return cell_start_[s * (static_cast<Index>(cell_count()) / slab_count())];
+  }
+  /// Colours of slab_colour.
+  static constexpr int slab_colours = 3;
+  /// Colour 0, 1 or 2 of slab s. for_each_later_neighbour reaches from a particle of slab s
+  /// only slabs s and s + 1, and from slab 0 of a periodic last axis also the last slab; that
+  /// slab 0 has colour 2 to itself, the others alternate 0, 1. So the particles reached from two
+  /// slabs of one colour are disjoint: a pass that adds to both particles of each pair may run
+  /// one colour's slabs in parallel, colour after colour, and its sums do not depend on which
+  /// thread ran which slab.
+  [[nodiscard]] int slab_colour(Index s) const {
+    if (s == 0 && config_.periodic[Dim - 1]) return 2;
+    return static_cast<int>(s % 2);
   }
 
   /// a - b, each periodic component reduced to its minimum image.

@@ -62,11 +62,13 @@ namespace silt {
 ///
 /// The particle arrays are exactly the core fields plus those the chosen policies declare, and
 /// optional passes (the velocity-gradient pass of SPS, the diffusion term) are compiled in only
-/// when their policy is named. All particle and pair loops run under OpenMP; every particle
-/// gathers over its own neighbours in a fixed order, so results do not depend on the thread
-/// count. The passes find the neighbours in a cell list rebuilt every step; a composition with
-/// several passes per force evaluation scans a Verlet list filled from it instead
-/// (neighbour_list), which visits exactly the same neighbours in the same order.
+/// when their policy is named. All particle and pair loops run under OpenMP, and every
+/// particle's sums come in a fixed order, so results do not depend on the thread count. The
+/// passes find the neighbours in a cell list rebuilt every step. With one pass per force
+/// evaluation, the force pass visits each pair once and adds its rates to both particles
+/// (symmetric_force_pass); a composition with several passes per evaluation fills a Verlet list
+/// from the cells instead (neighbour_list), and each of its passes gathers over every
+/// particle's own neighbours in the list.
 template <int Dim, class... Policies>
 requires SupportedDim<Dim>
 class Solver {
@@ -606,6 +608,11 @@ class Solver {
   /// two passes per evaluation; in 2D with h = 2 dx it holds about 55 entries per particle,
   /// 270-290 bytes with its bookkeeping (bytes_per_particle() counts them).
   static constexpr bool neighbour_list = neighbour_passes > 1;
+  /// Whether the force pass visits each pair once and adds its rates to both particles (half
+  /// the candidates and kernel evaluations of a pass that gathers each particle's own; the
+  /// water dam break steps 1.3-1.5 x faster). Where the passes share a neighbour list they
+  /// gather over it instead.
+  static constexpr bool symmetric_force_pass = !neighbour_list && !multiphase;
 
  private:
   /// Calls f(j, r_ij, r_sq) for each neighbour j of particle i (see CellList::for_each_neighbour).
@@ -656,7 +663,22 @@ class Solver {
   void update_velocity_gradient_terms();
 
   /// The pair loop: continuity, pressure, viscosity, turbulence, diffusion, walls, gravity.
+  /// Returns the stable step.
   Scalar force_pass();
+
+  /// What add_pair_rates sums for one particle.
+  struct PairRateSums {
+    VecType acc = VecType::Zero();  ///< acceleration, m/s^2 (without gravity)
+    Scalar drho = 0;                ///< density rate, kg/m^3/s
+    Scalar max_mu = 0;              ///< the largest |mu_ij| = h |v_ij . r_ij| / (r^2 + 0.01 h^2)
+  };
+  /// Adds the rates particle i gets from neighbour j (not both boundary particles; r_ij and
+  /// grad_w = grad_i W_ij seen from i, k the constants of i's phase) to `sums`: the physics of
+  /// the force pass, pair by pair.
+  SILT_ALWAYS_INLINE void add_pair_rates(Index i, Index j, bool fluid_i, bool fluid_j,
+                                         const VecType& r_ij, Scalar r_sq, const VecType& grad_w,
+                                         const PairConstants<Dim, Scalar>& k,
+                                         PairRateSums& sums) const;
 
   /// The viscous acceleration of fluid particle i from neighbour j (pair.i, pair.j): the
   /// viscosity policy's pair term, or the phase policy's.

@@ -11,6 +11,9 @@
 /// interleaved runs each), against about 7 ms for the same solver alone in bench/solver_step.
 #if defined(__GNUC__) || defined(__clang__)
 #define SILT_ALWAYS_INLINE [[gnu::always_inline]] inline
+/// After a lambda's parameter list: `[&](int j) SILT_ALWAYS_INLINE_LAMBDA { ... }`.
+#define SILT_ALWAYS_INLINE_LAMBDA __attribute__((always_inline))
 #else
 #define SILT_ALWAYS_INLINE inline
+#define SILT_ALWAYS_INLINE_LAMBDA
 #endif

@@ -206,13 +206,64 @@ void Solver<Dim, Policies...>::update_velocity_gradient_terms() {
 
 template <int Dim, class... Policies>
 requires SupportedDim<Dim>
-auto Solver<Dim, Policies...>::force_pass() -> Scalar {
+void Solver<Dim, Policies...>::add_pair_rates(Index i, Index j, bool fluid_i, bool fluid_j,
+                                              const VecType& r_ij, Scalar r_sq,
+                                              const VecType& grad_w,
+                                              const PairConstants<Dim, Scalar>& k,
+                                              PairRateSums& sums) const {
   const auto& x = particles_.template get<field::Position>();
   const auto& v = particles_.template get<field::Velocity>();
   const auto& rho = particles_.template get<field::Density>();
   const auto& p = particles_.template get<field::Pressure>();
   const auto& p_term = particles_.template get<field::PressureTerm>();
   const auto& m = particles_.template get<field::Mass>();
+  const VecType v_ij = v[i] - v[j];
+  if constexpr (!Boundary::in_sph_sums) {
+    if (!fluid_i) return;  // a repulsive wall particle takes no part
+    if (!fluid_j) {        // ... and gives its fluid neighbours a force only
+      const Pair<Dim, Scalar> pair{i,    j,    r_ij, r_sq, VecType::Zero(), v_ij, rho[i], rho[j],
+                                   p[i], p[j], m[j], k};
+      sums.acc += boundary_.acceleration(pair, particles_.template get<field::WallNormal>()[j],
+                                         x[i][Dim - 1]);
+      return;
+    }
+  }
+  // Continuity: paper Eq. 5; with phases its volume form (phase::WaterSediment).
+  if constexpr (multiphase)
+    sums.drho += rho[i] * (m[j] / rho[j]) * v_ij.dot(grad_w);
+  else
+    sums.drho += m[j] * v_ij.dot(grad_w);
+  if (!fluid_i) return;  // a dynamic wall particle only integrates density
+  const Pair<Dim, Scalar> pair{i,      j,      r_ij, r_sq, grad_w, v[i] - viscous_velocity(j),
+                               rho[i], rho[j], p[i], p[j], m[j],   k};
+  const std::uint8_t phase_i = phase_of(i);
+  const bool same_phase = !fluid_j || phase_of(j) == phase_i;
+  Scalar pressure_term;
+  if constexpr (multiphase) {
+    // Across a density jump Eq. 6's P/rho^2 form is unstable (a bed of rho_sat = 1890 under
+    // water churns within 0.3 s); the form of Colagrossi & Landrini (2003) is not.
+    pressure_term = (p[i] + p[j]) * pair.inverse_density_product();
+    if (!same_phase) pressure_term += phases_.interface_term(p[i], p[j], rho[i], rho[j]);
+  } else {
+    pressure_term = p_term[i] + p_term[j];  // Eq. 6
+  }
+  sums.acc -= (m[j] * pressure_term) * grad_w;
+  if constexpr (!implicit_viscosity) sums.acc += viscous_pair_acceleration(pair, fluid_j);
+  if constexpr (Turbulence::enabled) {
+    const auto& tau = particles_.template get<field::SpsStress>();
+    sums.acc += turbulence_.acceleration(pair, tau[i], tau[j]);
+  }
+  if constexpr (Diffusion::enabled) {
+    if (fluid_j && same_phase) sums.drho += diffusion_.density_rate(pair);
+  }
+  sums.max_mu = std::max(
+      sums.max_mu, std::abs(k.smoothing_length * v_ij.dot(r_ij) * pair.inverse_distance_sq()));
+}
+
+template <int Dim, class... Policies>
+requires SupportedDim<Dim>
+auto Solver<Dim, Policies...>::force_pass() -> Scalar {
+  const auto& x = particles_.template get<field::Position>();
   const auto& kind = particles_.template get<field::ParticleKind>();
   auto& a = particles_.template get<field::Acceleration>();
   auto& drho = particles_.template get<field::DensityRate>();
@@ -220,79 +271,94 @@ auto Solver<Dim, Policies...>::force_pass() -> Scalar {
   const auto phase_constants = all_pair_constants();
   const Scalar h = kernel_.smoothing_length();
   const auto n = static_cast<std::int64_t>(particles_.size());
+  const auto is_fluid = [&](Index i) { return kind[i] == field::Kind::fluid; };
+  const auto gradient = [&](const VecType& r_ij, Scalar r_sq) SILT_ALWAYS_INLINE_LAMBDA -> VecType {
+    return kernel_.gradient_factor(std::sqrt(r_sq)) * r_ij;
+  };
 
+  // Time-step bounds of Monaghan & Kos (1999) as in SPHysics (NOTES.md): min over fluid i of
+  // sqrt(h / |a_i|) and h / (c_0 + max_j |mu_ij|).
   Scalar min_dt_force = std::numeric_limits<Scalar>::max();
   Scalar min_dt_acoustic = std::numeric_limits<Scalar>::max();
-#pragma omp parallel for schedule(static) reduction(min : min_dt_force, min_dt_acoustic)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
-    const auto i = static_cast<Index>(ii);
-    const bool fluid_i = kind[i] == field::Kind::fluid;
-    const std::uint8_t phase_i = phase_of(i);
-    const PairConstants<Dim, Scalar>& k = phase_constants[phase_i];
-    if (!fluid_i && !Boundary::in_sph_sums) {
+  if constexpr (symmetric_force_pass) {
+    // Each pair once, its rates added to both particles (grad_j W_ji = -grad_i W_ij), slab
+    // colour after colour (CellList::slab_colour): every particle's sums come in the same
+    // order whatever the thread count.
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i) {
       a[i].setZero();
       drho[i] = 0;
-      continue;
     }
-    VecType acc = VecType::Zero();
-    Scalar drho_i = 0;
+    const PairConstants<Dim, Scalar>& k = phase_constants[0];  // one phase
+    const auto slabs = static_cast<std::int64_t>(cells_.slab_count());
     Scalar max_mu = 0;
-
-    for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
-      const bool fluid_j = kind[j] == field::Kind::fluid;
-      if (!fluid_i && !fluid_j) return;  // wall-wall pairs carry no physics
-      const VecType v_ij = v[i] - v[j];
-      if constexpr (!Boundary::in_sph_sums) {
-        if (!fluid_j) {  // a repulsive wall particle: force only
-          const Pair<Dim, Scalar> pair{
-              i, j, r_ij, r_sq, VecType::Zero(), v_ij, rho[i], rho[j], p[i], p[j], m[j], k};
-          acc += boundary_.acceleration(pair, particles_.template get<field::WallNormal>()[j],
-                                        x[i][Dim - 1]);
-          return;
+    for (int colour = 0; colour < cells_.slab_colours; ++colour) {
+#pragma omp parallel for schedule(dynamic, 1) reduction(max : max_mu)
+      for (std::int64_t s = 0; s < slabs; ++s) {
+        if (cells_.slab_colour(static_cast<Index>(s)) != colour) continue;
+        const Index last = cells_.slab_begin(static_cast<Index>(s + 1));
+        for (Index i = cells_.slab_begin(static_cast<Index>(s)); i < last; ++i) {
+          const bool fluid_i = is_fluid(i);
+          PairRateSums sums_i;
+          cells_.for_each_later_neighbour(
+              i, positions,
+              [&](Index j, const VecType& r_ij, Scalar r_sq) SILT_ALWAYS_INLINE_LAMBDA {
+                const bool fluid_j = is_fluid(j);
+                if (!fluid_i && !fluid_j) return;  // wall-wall pairs carry no physics
+                const VecType grad_w = gradient(r_ij, r_sq);
+                PairRateSums sums_j;
+                add_pair_rates(i, j, fluid_i, fluid_j, r_ij, r_sq, grad_w, k, sums_i);
+                add_pair_rates(j, i, fluid_j, fluid_i, -r_ij, r_sq, -grad_w, k, sums_j);
+                a[j] += sums_j.acc;
+                drho[j] += sums_j.drho;
+                max_mu = std::max(max_mu, sums_j.max_mu);
+              });
+          a[i] += sums_i.acc;
+          drho[i] += sums_i.drho;
+          max_mu = std::max(max_mu, sums_i.max_mu);
         }
       }
-      const VecType grad_w = kernel_.gradient_factor(std::sqrt(r_sq)) * r_ij;
-      // Continuity: paper Eq. 5; with phases its volume form (phase::WaterSediment).
-      if constexpr (multiphase)
-        drho_i += rho[i] * (m[j] / rho[j]) * v_ij.dot(grad_w);
-      else
-        drho_i += m[j] * v_ij.dot(grad_w);
-      if (!fluid_i) return;  // a dynamic wall particle only integrates density
-      const Pair<Dim, Scalar> pair{i,      j,      r_ij, r_sq, grad_w, v[i] - viscous_velocity(j),
-                                   rho[i], rho[j], p[i], p[j], m[j],   k};
-      const bool same_phase = !fluid_j || phase_of(j) == phase_i;
-      Scalar pressure_term;
-      if constexpr (multiphase) {
-        // Across a density jump Eq. 6's P/rho^2 form is unstable (a bed of rho_sat = 1890 under
-        // water churns within 0.3 s); the form of Colagrossi & Landrini (2003) is not.
-        pressure_term = (p[i] + p[j]) * pair.inverse_density_product();
-        if (!same_phase) pressure_term += phases_.interface_term(p[i], p[j], rho[i], rho[j]);
-      } else {
-        pressure_term = p_term[i] + p_term[j];  // Eq. 6
-      }
-      acc -= (m[j] * pressure_term) * grad_w;
-      if constexpr (!implicit_viscosity) acc += viscous_pair_acceleration(pair, fluid_j);
-      if constexpr (Turbulence::enabled) {
-        const auto& tau = particles_.template get<field::SpsStress>();
-        acc += turbulence_.acceleration(pair, tau[i], tau[j]);
-      }
-      if constexpr (Diffusion::enabled) {
-        if (fluid_j && same_phase) drho_i += diffusion_.density_rate(pair);
-      }
-      max_mu = std::max(max_mu, std::abs(h * v_ij.dot(r_ij) * pair.inverse_distance_sq()));
-    });
-
-    drho[i] = drho_i;
-    if (!fluid_i) {
-      a[i].setZero();
-      continue;
     }
-    acc += k.gravity;
-    a[i] = acc;
-    // Time-step bounds of Monaghan & Kos (1999) as in SPHysics (NOTES.md).
-    const Scalar acc_norm = acc.norm();
-    if (acc_norm > 0) min_dt_force = std::min(min_dt_force, std::sqrt(h / acc_norm));
-    min_dt_acoustic = std::min(min_dt_acoustic, h / (k.sound_speed + max_mu));
+#pragma omp parallel for schedule(static) reduction(min : min_dt_force)
+    for (std::int64_t ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<Index>(ii);
+      if (!is_fluid(i)) {
+        a[i].setZero();
+        continue;
+      }
+      a[i] += k.gravity;
+      const Scalar acc_norm = a[i].norm();
+      if (acc_norm > 0) min_dt_force = std::min(min_dt_force, std::sqrt(h / acc_norm));
+    }
+    // The min over i of h / (c_0 + max_j |mu_ij|) as one: h / (c_0 + mu) falls with mu.
+    min_dt_acoustic = h / (k.sound_speed + max_mu);
+  } else {
+#pragma omp parallel for schedule(static) reduction(min : min_dt_force, min_dt_acoustic)
+    for (std::int64_t ii = 0; ii < n; ++ii) {
+      const auto i = static_cast<Index>(ii);
+      const bool fluid_i = is_fluid(i);
+      const PairConstants<Dim, Scalar>& k = phase_constants[phase_of(i)];
+      if (!fluid_i && !Boundary::in_sph_sums) {
+        a[i].setZero();
+        drho[i] = 0;
+        continue;
+      }
+      PairRateSums sums;
+      for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
+        const bool fluid_j = is_fluid(j);
+        if (!fluid_i && !fluid_j) return;  // wall-wall pairs carry no physics
+        add_pair_rates(i, j, fluid_i, fluid_j, r_ij, r_sq, gradient(r_ij, r_sq), k, sums);
+      });
+      drho[i] = sums.drho;
+      if (!fluid_i) {
+        a[i].setZero();
+        continue;
+      }
+      a[i] = sums.acc + k.gravity;
+      const Scalar acc_norm = a[i].norm();
+      if (acc_norm > 0) min_dt_force = std::min(min_dt_force, std::sqrt(h / acc_norm));
+      min_dt_acoustic = std::min(min_dt_acoustic, h / (k.sound_speed + sums.max_mu));
+    }
   }
 
   Scalar dt = static_cast<Scalar>(config_.cfl) * std::min(min_dt_force, min_dt_acoustic);

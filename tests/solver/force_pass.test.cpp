@@ -1,0 +1,207 @@
+// SPDX-License-Identifier: MIT
+// The force pass against a brute-force sum over all pairs. Where the composition has no
+// neighbour list, the pass visits each pair once and adds its rates to both particles
+// (Solver::symmetric_force_pass), slab colour after colour; here every particle's acceleration,
+// density rate and the time step are recomputed by looping over all N^2 pairs with the same
+// policies' pair terms, on a disordered state (random velocities, densities off rest by up to
+// 1%), with walls, repulsive walls, and periodic axes (slab 0 of a periodic last axis has its
+// own colour). Reference: the sums of paper Eqs. 5-6 with Monaghan's viscosity and delta-SPH;
+// tolerance 1e-10 of the largest value, far above summation-order rounding (1e-15) and far
+// below any missing or doubled pair term.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <random>
+#include <silt/silt.hpp>
+#include <type_traits>
+
+namespace {
+
+using P2 = silt::Vec<2, double>;
+
+/// Velocities of the fluid up to 1 m/s and every density within 1% of rest, reproducibly.
+template <class Solver>
+void disorder(Solver& solver) {
+  std::mt19937 random(12345);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto& particles = solver.particles();
+  auto& v = particles.template get<silt::field::Velocity>();
+  auto& rho = particles.template get<silt::field::Density>();
+  const auto& kind = particles.template get<silt::field::ParticleKind>();
+  for (std::size_t i = 0; i < solver.size(); ++i) {
+    if (kind[i] == silt::field::Kind::fluid)
+      for (int d = 0; d < Solver::dimension; ++d) v[i][d] = unit(random);
+    rho[i] *= 1 + 0.01 * unit(random);
+  }
+}
+
+/// Evaluates the rates and compares them, and the step, with the brute-force sums.
+template <class Solver>
+void check_against_all_pairs(Solver& solver) {
+  constexpr int Dim = Solver::dimension;
+  using Vec = typename Solver::VecType;
+  disorder(solver);
+  const double dt = solver.evaluate_rates();
+  const auto& particles = solver.particles();
+  const auto& x = particles.template get<silt::field::Position>();
+  const auto& v = particles.template get<silt::field::Velocity>();
+  const auto& rho = particles.template get<silt::field::Density>();
+  const auto& p = particles.template get<silt::field::Pressure>();
+  const auto& m = particles.template get<silt::field::Mass>();
+  const auto& kind = particles.template get<silt::field::ParticleKind>();
+  const auto& a = particles.template get<silt::field::Acceleration>();
+  const auto& drho = particles.template get<silt::field::DensityRate>();
+  const auto& kernel = solver.kernel();
+  const auto& config = solver.config();
+  const double h = solver.smoothing_length(), support = kernel.support_radius();
+  const double c0 = solver.equation_of_state().sound_speed();
+  const silt::PairConstants<Dim, double> k{
+      h, 0.01 * h * h, c0, solver.rest_density(), config.particle_spacing, config.gravity};
+  constexpr bool repulsive = !Solver::Boundary::in_sph_sums;
+
+  const std::size_t n = solver.size();
+  std::vector<Vec> a_ref(n, Vec::Zero());
+  std::vector<double> drho_ref(n, 0.0);
+  double min_dt_force = 1e300, min_dt_acoustic = 1e300;
+  for (std::size_t i = 0; i < n; ++i) {
+    const bool fluid_i = kind[i] == silt::field::Kind::fluid;
+    double max_mu = 0;
+    for (std::size_t j = 0; j < n; ++j) {
+      const bool fluid_j = kind[j] == silt::field::Kind::fluid;
+      const Vec r_ij = solver.neighbour_grid().displacement(x[i], x[j]);
+      const double r_sq = r_ij.squaredNorm();
+      if (j == i || !(r_sq < support * support) || (!fluid_i && !fluid_j)) continue;
+      if (repulsive && !fluid_i) continue;
+      const Vec v_ij = v[i] - v[j];
+      if constexpr (repulsive) {
+        if (!fluid_j) {
+          const silt::Pair<Dim, double> pair{static_cast<silt::Index>(i),
+                                             static_cast<silt::Index>(j),
+                                             r_ij,
+                                             r_sq,
+                                             Vec::Zero(),
+                                             v_ij,
+                                             rho[i],
+                                             rho[j],
+                                             p[i],
+                                             p[j],
+                                             m[j],
+                                             k};
+          a_ref[i] += solver.boundary().acceleration(
+              pair, particles.template get<silt::field::WallNormal>()[j], x[i][Dim - 1]);
+          continue;
+        }
+      }
+      const Vec grad_w = kernel.gradient_factor(std::sqrt(r_sq)) * r_ij;
+      drho_ref[i] += m[j] * v_ij.dot(grad_w);  // Eq. 5
+      if (!fluid_i) continue;
+      const silt::Pair<Dim, double> pair{static_cast<silt::Index>(i),
+                                         static_cast<silt::Index>(j),
+                                         r_ij,
+                                         r_sq,
+                                         grad_w,
+                                         v_ij,
+                                         rho[i],
+                                         rho[j],
+                                         p[i],
+                                         p[j],
+                                         m[j],
+                                         k};
+      a_ref[i] -= m[j] * (p[i] / (rho[i] * rho[i]) + p[j] / (rho[j] * rho[j])) * grad_w;  // Eq. 6
+      a_ref[i] += solver.viscosity().acceleration(pair);
+      if constexpr (Solver::Diffusion::enabled) {
+        if (fluid_j) drho_ref[i] += typename Solver::Diffusion{}.density_rate(pair);
+      }
+      max_mu = std::max(max_mu, std::abs(h * v_ij.dot(r_ij) / (r_sq + 0.01 * h * h)));
+    }
+    if (!fluid_i) {
+      a_ref[i].setZero();
+      if (repulsive) drho_ref[i] = 0;
+      continue;
+    }
+    a_ref[i] += config.gravity;
+    min_dt_force = std::min(min_dt_force, std::sqrt(h / a_ref[i].norm()));
+    min_dt_acoustic = std::min(min_dt_acoustic, h / (c0 + max_mu));
+  }
+
+  double a_scale = 0, drho_scale = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    a_scale = std::max(a_scale, a_ref[i].norm());
+    drho_scale = std::max(drho_scale, std::abs(drho_ref[i]));
+  }
+  REQUIRE(a_scale > 0);
+  REQUIRE(drho_scale > 0);
+  double a_error = 0, drho_error = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    a_error = std::max(a_error, (a[i] - a_ref[i]).norm());
+    drho_error = std::max(drho_error, std::abs(drho[i] - drho_ref[i]));
+  }
+  INFO("max |a| = " << a_scale << " m/s^2, max |drho/dt| = " << drho_scale << " kg/m^3/s");
+  CHECK(a_error <= 1e-10 * a_scale);
+  CHECK(drho_error <= 1e-10 * drho_scale);
+  const double dt_ref = config.cfl * std::min(min_dt_force, min_dt_acoustic);
+  CHECK(dt == Approx(dt_ref).epsilon(1e-12));
+}
+
+silt::SolverConfig<2> config_2d(double dx) {
+  silt::SolverConfig<2> config;
+  config.particle_spacing = dx;
+  return config;
+}
+
+}  // namespace
+
+TEST_CASE("The force pass sums every pair once on each side: dynamic walls and delta-SPH",
+          "[solver][force_pass]") {
+  using Solver = silt::Solver<2, silt::diffusion::DeltaSph>;
+  static_assert(Solver::symmetric_force_pass);
+  const double dx = 0.01;
+  silt::Scene<2> scene(dx);
+  scene.add_fluid_block({P2(0.0, 0.0), P2(0.1, 0.1)});
+  scene.add_tank({P2(0.0, 0.0), P2(0.3, 0.2)}, 4);
+  Solver solver(config_2d(dx), scene);
+  check_against_all_pairs(solver);
+}
+
+TEST_CASE("The force pass sums every pair once on each side: repulsive walls",
+          "[solver][force_pass]") {
+  using Solver = silt::Solver<2, silt::boundary::Repulsive>;
+  static_assert(Solver::symmetric_force_pass);
+  const double dx = 0.01;
+  silt::Scene<2> scene(dx);
+  scene.add_fluid_block({P2(0.0, 0.0), P2(0.1, 0.1)});
+  scene.add_wall(P2(0.0, 0.0), {P2(0.3, 0.0)}, P2(0.0, 1.0), dx / 2);
+  scene.add_wall(P2(0.0, 0.0), {P2(0.0, 0.2)}, P2(1.0, 0.0), dx / 2);
+  Solver solver(config_2d(dx), scene, silt::boundary::Repulsive{dx / 2, 0.1, 0.1});
+  check_against_all_pairs(solver);
+}
+
+TEST_CASE("The force pass sums every pair once on each side: periodic axes",
+          "[solver][force_pass]") {
+  // Periodic both ways, so the slabs wrap (slab 0 reaches the last one); 6 and 4 cells across.
+  using Solver = silt::Solver<2, silt::diffusion::DeltaSph>;
+  const double dx = 0.01;
+  silt::Scene<2> scene(dx);
+  scene.add_fluid_block({P2(0.0, 0.0), P2(0.24, 0.16)});
+  auto config = config_2d(dx);
+  config.periodic = {true, true};
+  config.domain = {P2(0.0, 0.0), P2(0.24, 0.16)};
+  Solver solver(config, scene);
+  REQUIRE(solver.neighbour_grid().slab_count() == 4);
+  check_against_all_pairs(solver);
+}
+
+TEST_CASE("The force pass sums every pair once on each side: 3D, periodic along z",
+          "[solver][force_pass]") {
+  using P3 = silt::Vec<3, double>;
+  using Solver = silt::Solver<3, silt::diffusion::DeltaSph>;
+  const double dx = 0.02;
+  silt::Scene<3> scene(dx);
+  scene.add_fluid_block({P3(0.0, 0.0, 0.0), P3(0.16, 0.16, 0.24)});
+  silt::SolverConfig<3> config;
+  config.particle_spacing = dx;
+  config.periodic = {true, true, true};
+  config.domain = {P3(0.0, 0.0, 0.0), P3(0.16, 0.16, 0.24)};
+  Solver solver(config, scene);
+  REQUIRE(solver.neighbour_grid().slab_count() == 3);
+  check_against_all_pairs(solver);
+}
