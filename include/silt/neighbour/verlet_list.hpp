@@ -40,29 +40,6 @@ class VerletList {
  public:
   using VecT = Vec<Dim, Scalar>;
 
-  VerletList() = default;
-  VerletList(VerletList&&) noexcept = default;
-  VerletList& operator=(VerletList&&) noexcept = default;
-  ~VerletList() = default;
-  /// A copy points into its own buffers (begin_ holds pointers into chunks_).
-  VerletList(const VerletList& other)
-      : radius_sq_(other.radius_sq_),
-        half_skin_sq_(other.half_skin_sq_),
-        periodic_(other.periodic_),
-        period_(other.period_),
-        begin_(other.begin_),
-        count_(other.count_),
-        wraps_(other.wraps_),
-        anchor_(other.anchor_),
-        chunks_(other.chunks_),
-        slices_(other.slices_) {
-    rebind();
-  }
-  VerletList& operator=(const VerletList& other) {
-    if (this != &other) *this = VerletList(other);
-    return *this;
-  }
-
   /// Fills the list from `cells`, last built on particles in the order of `positions`: the
   /// candidates of each particle within cells.support_radius() + skin (skin >= 0). Each thread
   /// fills the entries of one contiguous slice of particles into a buffer of its own, kept from
@@ -80,7 +57,7 @@ class VerletList {
     for (int d = 0; d < Dim; ++d)
       period_[d] = cells.config().domain.upper[d] - cells.config().domain.lower[d];
     anchor_.assign(positions.begin(), positions.end());
-    begin_.resize(n);
+    first_.resize(n);
     count_.resize(n);
     wraps_.resize(n);
 #ifdef _OPENMP
@@ -90,7 +67,6 @@ class VerletList {
 #endif
     if (chunks_.size() < static_cast<std::size_t>(threads)) chunks_.resize(threads);
     const VecT* x = positions.data();
-    std::uint64_t slices = 1;
 #pragma omp parallel num_threads(threads)
     {
 #ifdef _OPENMP
@@ -99,7 +75,6 @@ class VerletList {
 #else
       const std::uint64_t t = 0, team = 1;
 #endif
-      if (t == 0) slices = team;
       const auto first = static_cast<Index>(n * t / team);
       const auto last = static_cast<Index>(n * (t + 1) / team);
       std::vector<Index>& chunk = chunks_[t];
@@ -125,19 +100,17 @@ class VerletList {
           }
           wraps = wraps || range.min_image;
         }
+        first_[i] = (t << offset_bits) | start;
         count_[i] = static_cast<Index>(used - start);
         wraps_[i] = wraps;
       }
     }
-    slices_.resize(slices + 1);
-    for (std::uint64_t k = 0; k <= slices; ++k) slices_[k] = static_cast<Index>(n * k / slices);
-    rebind();
   }
 
   /// Whether every particle still lies within skin / 2 of where it was at the last fill (and
   /// their count is unchanged), so that for_each_neighbour misses no pair within the support.
   [[nodiscard]] bool valid(std::span<const VecT> positions) const {
-    if (positions.size() != anchor_.size() || begin_.size() != anchor_.size()) return false;
+    if (positions.size() != anchor_.size() || first_.size() != anchor_.size()) return false;
     const auto n = static_cast<std::int64_t>(positions.size());
     Scalar max_sq = 0;
 #pragma omp parallel for schedule(static) reduction(max : max_sq)
@@ -152,7 +125,7 @@ class VerletList {
   template <class F>
   SILT_ALWAYS_INLINE void for_each_neighbour(Index i, std::span<const VecT> positions,
                                              F&& f) const {
-    const Index* entries = begin_[i];
+    const Index* entries = chunks_[first_[i] >> offset_bits].data() + (first_[i] & offset_mask);
     const Index count = count_[i];
     if (wraps_[i])
       detail::scan_list(
@@ -180,41 +153,32 @@ class VerletList {
   [[nodiscard]] std::size_t memory_bytes() const {
     std::size_t bytes = sizeof(*this) + chunks_.capacity() * sizeof(chunks_[0]);
     for (const auto& chunk : chunks_) bytes += chunk.capacity() * sizeof(Index);
-    return bytes + begin_.capacity() * sizeof(const Index*) + count_.capacity() * sizeof(Index) +
+    return bytes + first_.capacity() * sizeof(std::uint64_t) + count_.capacity() * sizeof(Index) +
            wraps_.capacity() + anchor_.capacity() * sizeof(VecT);
   }
 
  private:
   static constexpr Index min_image_bit = Index{1} << 31;
   static constexpr Index index_mask = min_image_bit - 1;
+  static constexpr int offset_bits = 40;  // up to 2^40 entries per thread, 2^24 threads
+  static constexpr std::uint64_t offset_mask = (std::uint64_t{1} << offset_bits) - 1;
 
   [[nodiscard]] VecT offset_min_image(const VecT& a, const VecT& b) const {
     return detail::periodic_displacement(a, b, periodic_, period_);
-  }
-
-  /// begin_ from count_: slice k's entries follow one another in chunk k.
-  void rebind() {
-    for (std::size_t k = 0; k + 1 < slices_.size(); ++k) {
-      const Index* next = chunks_[k].data();
-      for (Index i = slices_[k]; i < slices_[k + 1]; ++i) {
-        begin_[i] = next;
-        next += count_[i];
-      }
-    }
   }
 
   Scalar radius_sq_ = 0;
   Scalar half_skin_sq_ = 0;
   std::array<bool, Dim> periodic_{};
   VecT period_ = VecT::Zero();
-  std::vector<const Index*> begin_;  ///< particle i's entries: begin_[i][0, count_[i])
-  std::vector<Index> count_;
+  /// where particle i's entries begin: chunk first_[i] >> offset_bits, at first_[i] & offset_mask
+  std::vector<std::uint64_t> first_;
+  std::vector<Index> count_;          ///< particle i's entries: count_[i] from there
   std::vector<unsigned char> wraps_;  ///< whether particle i has an entry with min_image_bit
   std::vector<VecT> anchor_;          ///< positions at the last fill
   /// the entries, candidate slots with min_image_bit set where they need the image: one
   /// buffer per thread, kept from fill to fill
   std::vector<std::vector<Index>> chunks_;
-  std::vector<Index> slices_;  ///< chunk k holds the entries of particles [slices[k], slices[k+1])
 };
 
 }  // namespace silt::neighbour
