@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Neighbour search cost per particle: CellList build + reordering the positions + one parallel
-// traversal of all neighbours of all particles. Jittered lattice, dx = 1, h = 1.3 dx, support 2h.
-// Threads: OMP_NUM_THREADS.
+// traversal. Jittered lattice, dx = 1, h = 1.3 dx, support 2h. Threads: OMP_NUM_THREADS.
+//   BM_NeighbourSearch<D>D: every pair once, as the symmetric force pass visits them (each
+//     particle's later neighbours, slabs of cells colour after colour, CellList::slab_colour);
+//   BM_NeighbourGather<D>D: every particle's neighbours (each pair twice), as a pass that
+//     gathers visits them (the neighbour list's fill, the passes without a list).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -45,42 +48,64 @@ silt::neighbour::CellList<Dim, Scalar> make_lattice(std::int64_t n,
   return silt::neighbour::CellList<Dim, Scalar>({domain, support_radius, {}});
 }
 
+/// Counts the pairs each particle's neighbours make with it: every pair once (`pairs`) or
+/// from both sides.
 template <int Dim>
-void neighbour_search(benchmark::State& state) {
+std::int64_t count_pairs(const silt::neighbour::CellList<Dim, Scalar>& cells,
+                         const std::vector<silt::Vec<Dim, Scalar>>& x, bool pairs) {
+  std::int64_t count = 0;
+  if (!pairs) {
+#pragma omp parallel for reduction(+ : count) schedule(static)
+    for (std::int64_t i = 0; i < static_cast<std::int64_t>(x.size()); ++i)
+      cells.for_each_neighbour(static_cast<Index>(i), x,
+                               [&count](Index, const silt::Vec<Dim, Scalar>&, Scalar) { ++count; });
+    return count;
+  }
+  const auto slabs = static_cast<std::int64_t>(cells.slab_count());
+  for (int colour = 0; colour < cells.slab_colours; ++colour) {
+#pragma omp parallel for reduction(+ : count) schedule(dynamic, 1)
+    for (std::int64_t s = 0; s < slabs; ++s) {
+      if (cells.slab_colour(static_cast<Index>(s)) != colour) continue;
+      for (Index i = cells.slab_begin(static_cast<Index>(s));
+           i < cells.slab_begin(static_cast<Index>(s + 1)); ++i)
+        cells.for_each_later_neighbour(
+            i, x, [&count](Index, const silt::Vec<Dim, Scalar>&, Scalar) { ++count; });
+    }
+  }
+  return count;
+}
+
+template <int Dim>
+void neighbour_search(benchmark::State& state, bool pairs) {
   const std::int64_t n = state.range(0);
   std::vector<silt::Vec<Dim, Scalar>> x, scratch;
   auto cells = make_lattice<Dim>(n, x);
   std::vector<Index> order;
-  // One iteration: build, reorder, count all neighbours of all particles in parallel.
+  // One iteration: build, reorder, count the pairs in parallel.
   auto step = [&] {
     cells.build(x, order);
     silt::neighbour::apply_permutation(x, order, scratch);
-    std::int64_t count = 0;
-#ifdef _OPENMP
-#pragma omp parallel for reduction(+ : count) schedule(static)
-#endif
-    for (std::int64_t i = 0; i < n; ++i)
-      cells.for_each_neighbour(static_cast<Index>(i), x,
-                               [&count](Index, const silt::Vec<Dim, Scalar>&, Scalar) { ++count; });
-    return count;
+    return count_pairs(cells, x, pairs);
   };
   // Untimed warm-up: buffers allocated and touched, threads started, particles in cell order as
   // they are from the second step of a simulation on.
-  std::int64_t pairs = step();
+  std::int64_t count = step();
   for (auto _ : state) {
-    pairs = step();
-    benchmark::DoNotOptimize(pairs);
+    count = step();
+    benchmark::DoNotOptimize(count);
   }
   state.SetItemsProcessed(state.iterations() * n);
   // Seconds per particle (printed with an SI prefix, e.g. "35ns").
   state.counters["time_per_particle"] = benchmark::Counter(
       double(n), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
-  state.counters["neighbours_per_particle"] = double(pairs) / double(n);
+  state.counters["visits_per_particle"] = double(count) / double(n);
   state.counters["bytes_per_particle"] = double(cells.memory_bytes()) / double(n);
 }
 
-void BM_NeighbourSearch2D(benchmark::State& state) { neighbour_search<2>(state); }
-void BM_NeighbourSearch3D(benchmark::State& state) { neighbour_search<3>(state); }
+void BM_NeighbourSearch2D(benchmark::State& state) { neighbour_search<2>(state, true); }
+void BM_NeighbourSearch3D(benchmark::State& state) { neighbour_search<3>(state, true); }
+void BM_NeighbourGather2D(benchmark::State& state) { neighbour_search<2>(state, false); }
+void BM_NeighbourGather3D(benchmark::State& state) { neighbour_search<3>(state, false); }
 
 }  // namespace
 
@@ -91,6 +116,18 @@ BENCHMARK(BM_NeighbourSearch2D)
     ->UseRealTime()
     ->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_NeighbourSearch3D)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourGather2D)
+    ->Arg(10000)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NeighbourGather3D)
     ->Arg(10000)
     ->Arg(100000)
     ->Arg(1000000)
