@@ -72,40 +72,32 @@ void check_against_all_pairs(Solver& solver) {
       if (j == i || !(r_sq < support * support) || (!fluid_i && !fluid_j)) continue;
       if (repulsive && !fluid_i) continue;
       const Vec v_ij = v[i] - v[j];
+      const auto pair_with = [&](const Vec& grad_w) {
+        return silt::Pair<Dim, double>{static_cast<silt::Index>(i),
+                                       static_cast<silt::Index>(j),
+                                       r_ij,
+                                       r_sq,
+                                       grad_w,
+                                       v_ij,
+                                       rho[i],
+                                       rho[j],
+                                       p[i],
+                                       p[j],
+                                       m[j],
+                                       k};
+      };
       if constexpr (repulsive) {
         if (!fluid_j) {
-          const silt::Pair<Dim, double> pair{static_cast<silt::Index>(i),
-                                             static_cast<silt::Index>(j),
-                                             r_ij,
-                                             r_sq,
-                                             Vec::Zero(),
-                                             v_ij,
-                                             rho[i],
-                                             rho[j],
-                                             p[i],
-                                             p[j],
-                                             m[j],
-                                             k};
           a_ref[i] += solver.boundary().acceleration(
-              pair, particles.template get<silt::field::WallNormal>()[j], x[i][Dim - 1]);
+              pair_with(Vec::Zero()), particles.template get<silt::field::WallNormal>()[j],
+              x[i][Dim - 1]);
           continue;
         }
       }
       const Vec grad_w = kernel.gradient_factor(std::sqrt(r_sq)) * r_ij;
       drho_ref[i] += m[j] * v_ij.dot(grad_w);  // Eq. 5
       if (!fluid_i) continue;
-      const silt::Pair<Dim, double> pair{static_cast<silt::Index>(i),
-                                         static_cast<silt::Index>(j),
-                                         r_ij,
-                                         r_sq,
-                                         grad_w,
-                                         v_ij,
-                                         rho[i],
-                                         rho[j],
-                                         p[i],
-                                         p[j],
-                                         m[j],
-                                         k};
+      const auto pair = pair_with(grad_w);
       a_ref[i] -= m[j] * (p[i] / (rho[i] * rho[i]) + p[j] / (rho[j] * rho[j])) * grad_w;  // Eq. 6
       a_ref[i] += solver.viscosity().acceleration(pair);
       if constexpr (Solver::Diffusion::enabled) {

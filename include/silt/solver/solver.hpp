@@ -610,8 +610,8 @@ class Solver {
   static constexpr bool neighbour_list = neighbour_passes > 1;
   /// Whether the force pass visits each pair once and adds its rates to both particles (half
   /// the candidates and kernel evaluations of a pass that gathers each particle's own; the
-  /// water dam break steps 1.3-1.5 x faster). Where the passes share a neighbour list they
-  /// gather over it instead.
+  /// water dam break steps about 1.35 x faster, docs/throughput.md). Where the passes share a
+  /// neighbour list they gather over it instead.
   static constexpr bool symmetric_force_pass = !neighbour_list && !multiphase;
 
  private:
