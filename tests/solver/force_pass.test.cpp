@@ -182,7 +182,7 @@ TEST_CASE("The force pass sums every pair once on each side: periodic axes",
   check_against_all_pairs(solver);
 }
 
-TEST_CASE("The force pass sums every pair once on each side: 3D, periodic along z",
+TEST_CASE("The force pass sums every pair once on each side: 3D, periodic on every axis",
           "[solver][force_pass]") {
   using P3 = silt::Vec<3, double>;
   using Solver = silt::Solver<3, silt::diffusion::DeltaSph>;

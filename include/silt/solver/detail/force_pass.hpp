@@ -280,6 +280,13 @@ auto Solver<Dim, Policies...>::force_pass() -> Scalar {
   // sqrt(h / |a_i|) and h / (c_0 + max_j |mu_ij|).
   Scalar min_dt_force = std::numeric_limits<Scalar>::max();
   Scalar min_dt_acoustic = std::numeric_limits<Scalar>::max();
+  // Fluid particle i's pair sums in a[i] made its acceleration (gravity added), and min_dt (a
+  // thread's copy of min_dt_force) lowered to its force bound.
+  const auto add_gravity = [&](Index i, const PairConstants<Dim, Scalar>& k, Scalar& min_dt) {
+    a[i] += k.gravity;
+    const Scalar acc_norm = a[i].norm();
+    if (acc_norm > 0) min_dt = std::min(min_dt, std::sqrt(h / acc_norm));
+  };
   if constexpr (symmetric_force_pass) {
     // Each pair once, its rates added to both particles (grad_j W_ji = -grad_i W_ij), slab
     // colour after colour (CellList::slab_colour): every particle's sums come in the same
@@ -326,9 +333,7 @@ auto Solver<Dim, Policies...>::force_pass() -> Scalar {
         a[i].setZero();
         continue;
       }
-      a[i] += k.gravity;
-      const Scalar acc_norm = a[i].norm();
-      if (acc_norm > 0) min_dt_force = std::min(min_dt_force, std::sqrt(h / acc_norm));
+      add_gravity(i, k, min_dt_force);
     }
     // The min over i of h / (c_0 + max_j |mu_ij|) as one: h / (c_0 + mu) falls with mu.
     min_dt_acoustic = h / (k.sound_speed + max_mu);
@@ -354,9 +359,8 @@ auto Solver<Dim, Policies...>::force_pass() -> Scalar {
         a[i].setZero();
         continue;
       }
-      a[i] = sums.acc + k.gravity;
-      const Scalar acc_norm = a[i].norm();
-      if (acc_norm > 0) min_dt_force = std::min(min_dt_force, std::sqrt(h / acc_norm));
+      a[i] = sums.acc;
+      add_gravity(i, k, min_dt_force);
       min_dt_acoustic = std::min(min_dt_acoustic, h / (k.sound_speed + sums.max_mu));
     }
   }
