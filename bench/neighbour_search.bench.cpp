@@ -78,13 +78,14 @@ std::int64_t count_pairs(const silt::neighbour::CellList<Dim, Scalar>& cells,
 template <int Dim>
 void neighbour_search(benchmark::State& state, bool pairs) {
   const std::int64_t n = state.range(0);
-  std::vector<silt::Vec<Dim, Scalar>> x, scratch;
+  std::vector<silt::Vec<Dim, Scalar>> x;
+  silt::neighbour::PermutationBuffer buffer;
   auto cells = make_lattice<Dim>(n, x);
   std::vector<Index> order;
   // One iteration: build, reorder, count the pairs in parallel.
   auto step = [&] {
     cells.build(x, order);
-    silt::neighbour::apply_permutation(x, order, scratch);
+    silt::neighbour::apply_permutation(x, order, buffer);
     return count_pairs(cells, x, pairs);
   };
   // Untimed warm-up: buffers allocated and touched, threads started, particles in cell order as

@@ -12,11 +12,11 @@
 #include <cstdint>
 #include <numbers>
 #include <random>
+#include <silt/core/pair.hpp>
 #include <silt/kernel/wendland_c2.hpp>
 #include <silt/rheology/bingham.hpp>
 #include <silt/rheology/mu_i.hpp>
 #include <silt/rheology/newtonian.hpp>
-#include <silt/solver/pair.hpp>
 #include <silt/viscosity/concept.hpp>
 #include <silt/viscosity/laminar.hpp>
 #include <silt/viscosity/rheological.hpp>

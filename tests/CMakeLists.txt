@@ -28,8 +28,17 @@ foreach(source IN LISTS silt_test_sources)
 endforeach()
 add_subdirectory(package)
 
+# The header layering of docs/architecture.md: no include runs upward, no include cycle.
+add_test(NAME "layering: headers include only lower layers, with no cycle"
+  COMMAND ${CMAKE_COMMAND} -DINCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/layering/check_layers.cmake)
+set_tests_properties("layering: headers include only lower layers, with no cycle" PROPERTIES
+  LABELS layering)
+
 # Negative compile tests: each tests/compile_fail/<name>.cpp must be rejected by the compiler
-# with the static_assert message (silt/solver/detail/composition.hpp, solver.hpp) given here;
+# with the static_assert message (silt/solver/detail/composition.hpp, a policy's) given here:
+# one for each family whose contract (<family>/concept.hpp) a policy breaks, and the rules of
+# composing;
 # the positive control (correct_composition) must compile with the same command line.
 set(silt_compile_fail_dir ${CMAKE_CURRENT_SOURCE_DIR}/compile_fail)
 set(silt_compile_fail_includes
@@ -43,7 +52,17 @@ set(silt_compile_fail_cases
   "multiphase_with_eos|name no equation_of_state or viscosity policy beside it"
   "effective_pressure_without_water|an effective-pressure model needs a water phase"
   "implicit_artificial_viscosity|an implicit viscous stage needs a viscosity linear"
-  "extrapolated_without_no_slip|a boundary policy with extrapolated_pressure must also be no_slip")
+  "bad_kernel|the kernel policy does not satisfy silt::KernelPolicy"
+  "bad_viscosity|the viscosity policy does not satisfy silt::ViscosityPolicy"
+  "bad_rheology|the rheology does not satisfy silt::RheologyPolicy"
+  "bad_turbulence|the turbulence policy does not satisfy silt::TurbulencePolicy"
+  "bad_boundary|the boundary policy does not satisfy silt::BoundaryPolicy"
+  "bad_diffusion|the density-diffusion policy does not satisfy silt::DiffusionPolicy"
+  "bad_integrator|the integrator policy does not satisfy silt::IntegratorPolicy"
+  "bad_viscous_stage|the viscous-stage policy does not satisfy silt::ViscousStagePolicy"
+  "bad_phases|the phase policy does not satisfy silt::PhasePolicy"
+  "bad_effective_pressure|the effective-pressure policy does not satisfy silt::EffectivePressurePolicy"
+  "bad_transport|the transport policy does not satisfy silt::TransportPolicy")
 foreach(case IN LISTS silt_compile_fail_cases)
   string(REPLACE "|" ";" case "${case}")
   list(GET case 0 name)

@@ -34,6 +34,7 @@
 #include <silt/scene/scene.hpp>
 #include <silt/solver/config.hpp>
 #include <silt/solver/solver.hpp>
+#include <silt/transport/none.hpp>
 #include <silt/turbulence/none.hpp>
 #include <silt/turbulence/sps.hpp>
 #include <silt/viscosity/artificial.hpp>

@@ -10,9 +10,9 @@
 #include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <silt/core/pair.hpp>
 #include <silt/diffusion/delta_sph.hpp>
 #include <silt/diffusion/none.hpp>
-#include <silt/solver/pair.hpp>
 #include <stdexcept>
 
 namespace {

@@ -91,8 +91,9 @@ void check_against_brute_force(CellList<Dim, Scalar>& cells,
   cells.build(x, order);
   REQUIRE(order.size() == x.size());
   REQUIRE(!expected.empty());  // the comparison below must not be vacuous
-  std::vector<Vec<Dim, Scalar>> sorted = x, scratch;
-  apply_permutation(sorted, order, scratch);
+  std::vector<Vec<Dim, Scalar>> sorted = x;
+  silt::neighbour::PermutationBuffer buffer;
+  apply_permutation(sorted, order, buffer);
 
   const double tolerance = 64 * 10 * double(std::numeric_limits<Scalar>::epsilon());
   double max_error = 0;
@@ -199,8 +200,9 @@ TEST_CASE("CellList clamps particles outside the domain and NaN safely", "[neigh
   x.push_back({1, std::nan("")});
   std::vector<Index> order;
   cells.build(x, order);
-  std::vector<Vec<2, double>> sorted = x, scratch;
-  apply_permutation(sorted, order, scratch);
+  std::vector<Vec<2, double>> sorted = x;
+  silt::neighbour::PermutationBuffer buffer;
+  apply_permutation(sorted, order, buffer);
   std::size_t nan_neighbours = 0, total = 0;
   for (Index i = 0; i < sorted.size(); ++i)
     cells.for_each_neighbour(i, sorted, [&](Index j, const Vec<2, double>&, double) {
@@ -236,8 +238,8 @@ TEST_CASE("CellList neighbour visits agree between serial and OpenMP loops", "[n
   auto x = random_points(4000, box, 0.0f, 31);
   std::vector<Index> order;
   cells.build(x, order);
-  std::vector<Vec<2, float>> scratch;
-  apply_permutation(x, order, scratch);
+  silt::neighbour::PermutationBuffer buffer;
+  apply_permutation(x, order, buffer);
   const auto n = static_cast<std::int64_t>(x.size());
   std::vector<Index> serial(x.size()), parallel(x.size());
   for (std::int64_t i = 0; i < n; ++i)
@@ -265,19 +267,23 @@ TEST_CASE("CellList wrap and displacement use the period", "[neighbour]") {
   CHECK(r[1] == Approx(0.5).margin(1e-12));
 }
 
-TEST_CASE("apply_permutation gathers and reuses its buffers", "[neighbour]") {
-  std::vector<int> field{10, 11, 12, 13, 14}, scratch;
+TEST_CASE("apply_permutation gathers and reuses its buffer", "[neighbour]") {
+  std::vector<int> field{10, 11, 12, 13, 14};
+  std::vector<double> other{0.5, 1.5, 2.5, 3.5, 4.5};
   const std::vector<Index> order{3, 0, 4, 1, 2};
-  apply_permutation(field, order, scratch);
+  silt::neighbour::PermutationBuffer buffer;
+  apply_permutation(field, order, buffer);
   CHECK(field == std::vector<int>{13, 10, 14, 11, 12});
-  const int* first = field.data();
-  const int* second = scratch.data();
-  apply_permutation(field, order, scratch);
+  const int* data = field.data();
+  apply_permutation(other, order, buffer);  // one buffer for fields of every type
+  const std::size_t capacity = buffer.capacity_bytes();
+  apply_permutation(field, order, buffer);
   CHECK(field == std::vector<int>{11, 13, 12, 10, 14});
-  CHECK(field.data() == second);  // swapped back: no allocation
-  CHECK(scratch.data() == first);
+  CHECK(other == std::vector<double>{3.5, 0.5, 4.5, 1.5, 2.5});
+  CHECK(field.data() == data);                 // in place
+  CHECK(buffer.capacity_bytes() == capacity);  // no allocation
   const std::vector<Index> short_order{0, 1};
-  CHECK_THROWS_AS(apply_permutation(field, short_order, scratch), std::invalid_argument);
+  CHECK_THROWS_AS(apply_permutation(field, short_order, buffer), std::invalid_argument);
 }
 
 TEST_CASE("CellList validates its configuration", "[neighbour]") {

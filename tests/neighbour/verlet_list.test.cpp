@@ -69,8 +69,8 @@ struct Setup {
     }
     std::vector<Index> order;
     cells.build(x, order);
-    std::vector<Vec<Dim, Scalar>> scratch;
-    silt::neighbour::apply_permutation(x, order, scratch);
+    silt::neighbour::PermutationBuffer buffer;
+    silt::neighbour::apply_permutation(x, order, buffer);
   }
 
   static silt::Box<Dim, Scalar> domain() {

@@ -81,8 +81,8 @@ TEST_CASE("Terzaghi columns follow the top of the flow in each column",
   std::vector<silt::Vec<2, double>> x = {{0.05, 0.05}, {0.05, 0.35}, {0.55, 0.15}, {0.55, 0.95}};
   std::vector<silt::field::Kind> kind = {silt::field::Kind::fluid, silt::field::Kind::fluid,
                                          silt::field::Kind::fluid, silt::field::Kind::boundary};
-  model.update(std::span<const silt::Vec<2, double>>(x), std::span<const silt::field::Kind>(kind),
-               domain, dx, phases);
+  model.update_surfaces(std::span<const silt::Vec<2, double>>(x),
+                        std::span<const silt::field::Kind>(kind), domain, dx);
   // Column 0: top particle at 0.35, surface dx/2 above; boundary particles do not count.
   CHECK(model.surface_elevation(x[0]) == Approx(0.40).epsilon(1e-12));
   CHECK(model.surface_elevation(x[2]) == Approx(0.20).epsilon(1e-12));
@@ -92,20 +92,19 @@ TEST_CASE("Terzaghi columns follow the top of the flow in each column",
   // The surface moves with the particles at the next update.
   x[1].y() = 0.65;
   x[2].x() = 0.05;
-  model.update(std::span<const silt::Vec<2, double>>(x), std::span<const silt::field::Kind>(kind),
-               domain, dx, phases);
+  model.update_surfaces(std::span<const silt::Vec<2, double>>(x),
+                        std::span<const silt::field::Kind>(kind), domain, dx);
   CHECK(model.surface_elevation(x[0]) == Approx(0.70).epsilon(1e-12));
   CHECK(model.surface_elevation(silt::Vec<2, double>(0.55, 0.0)) == -HUGE_VAL);
 }
 
 TEST_CASE("Terzaghi columns in 3D are x-y columns", "[phase][effective_pressure]") {
-  const Phases phases = sand_under_water();
   silt::effective_pressure::TerzaghiColumn model;
   const silt::Box<3, double> domain{{0, 0, 0}, {1, 1, 1}};
   std::vector<silt::Vec<3, double>> x = {{0.05, 0.05, 0.1}, {0.05, 0.95, 0.7}, {0.05, 0.05, 0.3}};
   std::vector<silt::field::Kind> kind(3, silt::field::Kind::fluid);
-  model.update(std::span<const silt::Vec<3, double>>(x), std::span<const silt::field::Kind>(kind),
-               domain, 0.1, phases);
+  model.update_surfaces(std::span<const silt::Vec<3, double>>(x),
+                        std::span<const silt::field::Kind>(kind), domain, 0.1);
   CHECK(model.surface_elevation(x[0]) == Approx(0.35).epsilon(1e-12));  // not 0.75: other y
   CHECK(model.surface_elevation(x[1]) == Approx(0.75).epsilon(1e-12));
 }
@@ -144,4 +143,58 @@ TEST_CASE("initialise_at_rest equals initialise_hydrostatic for one fluid on the
     INFO("particle " << i);
     CHECK(a[i] == Approx(b[i]).epsilon(1e-12));
   }
+}
+
+namespace {
+
+// The effective_pressure field of a bed under water after one evaluation of the rates: P_t -
+// P_pw for every sediment particle, with P_pw the model's own pore pressure, and 0 for water
+// and wall particles, which carry no effective stress (issue 19: they showed their total
+// pressure, so that colouring frames by effective_pressure showed mostly the water).
+template <class Model>
+void check_effective_pressure_field() {
+  using Solver = silt::Solver<2, Phases, Model, silt::boundary::DynamicNoSlip>;
+  constexpr double dx = 0.02, g = 9.81;
+  silt::Scene<2> scene(dx);
+  scene.add_fluid_block({{0, 0}, {0.2, 0.1}}, silt::phase::sediment);
+  scene.add_fluid_block({{0, 0.1}, {0.2, 0.2}}, silt::phase::water);
+  scene.add_tank({{0, 0}, {0.2, 0.2}}, 4);
+  silt::SolverConfig<2> config;
+  config.particle_spacing = dx;
+  Solver solver(config, scene, sand_under_water());
+  solver.initialise_at_rest();
+  solver.evaluate_rates();
+  const auto& p = solver.particles();
+  const auto& x = p.template get<silt::field::Position>();
+  const auto& rho = p.template get<silt::field::Density>();
+  const auto& pressure = p.template get<silt::field::Pressure>();
+  const auto& p_eff = p.template get<silt::field::EffectivePressure>();
+  const auto& phase = p.template get<silt::field::Phase>();
+  const auto& kind = p.template get<silt::field::ParticleKind>();
+  int sediment = 0, others = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (kind[i] == silt::field::Kind::fluid && phase[i] == silt::phase::sediment) {
+      const double pore = solver.effective_pressure().pore_pressure(x[i], rho[i], solver.phases(), g);
+      REQUIRE(p_eff[i] == Approx(pressure[i] - pore).epsilon(1e-12).margin(1e-9));
+      REQUIRE(p_eff[i] > 0);  // under the weight of the grains above
+      ++sediment;
+    } else {
+      REQUIRE(p_eff[i] == 0.0);
+      ++others;
+    }
+  }
+  CHECK(sediment == 50);
+  CHECK(others > 50);
+}
+
+}  // namespace
+
+TEST_CASE("effective_pressure is P_t - P_pw in the sediment and 0 elsewhere (Terzaghi)",
+          "[phase][effective_pressure]") {
+  check_effective_pressure_field<silt::effective_pressure::TerzaghiColumn>();
+}
+
+TEST_CASE("effective_pressure is P_t - P_pw in the sediment and 0 elsewhere (Fourtakas-Rogers)",
+          "[phase][effective_pressure]") {
+  check_effective_pressure_field<silt::effective_pressure::FourtakasRogers>();
 }

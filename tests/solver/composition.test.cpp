@@ -21,19 +21,16 @@
 
 namespace {
 
-using silt::field::DensityStart;
-using silt::field::PositionStart;
 using silt::field::SpsStress;
-using silt::field::VelocityStart;
 using silt::field::WallNormal;
 using silt::field::WallVelocity;
 
 using silt::test::invalid_argument_message;
 
-// Bytes per particle of the core fields every solver stores, from each tag's element type.
-// This list is the solver's core (silt/solver/detail/composition.hpp); it is spelled out so
-// that adding a per-particle field is a visible change here, as memory per particle is a
-// tracked number.
+// Bytes per particle of the core fields every solver stores, from each tag's element type:
+// the solver's core (silt/solver/detail/composition.hpp) and phase::Single's PressureTerm. It
+// is spelled out so that adding a per-particle field is a visible change here, as memory per
+// particle is a tracked number.
 template <int Dim, class S, class... Tags>
 constexpr std::size_t tag_bytes() {
   return (0 + ... + sizeof(typename Tags::template type<Dim, S>));
@@ -44,11 +41,11 @@ constexpr std::size_t core_bytes() {
   return tag_bytes<Dim, S, Id, Position, Velocity, Density, Pressure, PressureTerm, Mass,
                    ParticleKind, Acceleration, DensityRate>();
 }
-// PredictorCorrector adds PositionStart, VelocityStart, DensityStart.
+// PredictorCorrector keeps the start of the step: positions and the integrated fields.
 template <int Dim, class S>
 constexpr std::size_t predictor_corrector_bytes() {
   using namespace silt::field;
-  return tag_bytes<Dim, S, PositionStart, VelocityStart, DensityStart>();
+  return tag_bytes<Dim, S, Start<Position>, Start<Velocity>, Start<Density>>();
 }
 
 template <int Dim>
@@ -216,10 +213,11 @@ TEST_CASE("Particle fields follow the chosen policies", "[solver][composition]")
   STATIC_REQUIRE(WithRepulsive::has_field<WallNormal>);
   STATIC_REQUIRE_FALSE(Plain::has_field<WallVelocity>);
   STATIC_REQUIRE(WithNoSlip::has_field<WallVelocity>);
-  STATIC_REQUIRE(Plain::has_field<PositionStart>);
-  STATIC_REQUIRE_FALSE(WithSymplectic::has_field<PositionStart>);
-  STATIC_REQUIRE(WithSymplectic::has_field<VelocityStart>);
-  STATIC_REQUIRE(WithSymplectic::has_field<DensityStart>);
+  using silt::field::Start;
+  STATIC_REQUIRE(Plain::has_field<Start<field::Position>>);
+  STATIC_REQUIRE_FALSE(WithSymplectic::has_field<Start<field::Position>>);
+  STATIC_REQUIRE(WithSymplectic::has_field<Start<field::Velocity>>);
+  STATIC_REQUIRE(WithSymplectic::has_field<Start<field::Density>>);
   // Diffusion and laminar viscosity need no field of their own.
   STATIC_REQUIRE(std::is_same_v<Solver<2, diffusion::DeltaSph, viscosity::Laminar>::Particles,
                                 Plain::Particles>);
@@ -277,10 +275,12 @@ TEST_CASE("Sediment policies add their fields only when named", "[solver][compos
   STATIC_REQUIRE(Dry::field_bytes_per_particle() ==
                  Water::field_bytes_per_particle() + 2 * sizeof(double));
   STATIC_REQUIRE_FALSE(Dry::has_field<field::EffectivePressure>);
-  // Water and sediment: phase (1 byte), strain rate, viscosity, concentration and P_eff.
+  // Water and sediment: phase (1 byte), strain rate, viscosity, concentration and P_eff, less
+  // the p / rho^2 of one material's pressure term (Eq. 6), which two phases do not use.
   STATIC_REQUIRE(Saturated::multiphase);
+  STATIC_REQUIRE_FALSE(Saturated::has_field<field::PressureTerm>);
   STATIC_REQUIRE(Saturated::field_bytes_per_particle() ==
-                 Water::field_bytes_per_particle() + 1 + 4 * sizeof(double));
+                 Water::field_bytes_per_particle() + 1 + 3 * sizeof(double));
 }
 
 TEST_CASE("A single-phase solver rejects a scene with sediment particles",

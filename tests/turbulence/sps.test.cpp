@@ -7,7 +7,7 @@
 // (a dozen roundings); absolute margins are 1e-20 m^2/s^2, far below the 1e-5 values.
 #include <catch2/catch.hpp>
 #include <random>
-#include <silt/solver/pair.hpp>
+#include <silt/core/pair.hpp>
 #include <silt/turbulence/none.hpp>
 #include <silt/turbulence/sps.hpp>
 #include <stdexcept>

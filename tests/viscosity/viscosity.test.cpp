@@ -5,7 +5,7 @@
 // values depend on nothing but the formulas. Tolerance 1e-12 relative (double, a dozen
 // roundings); 1e-5 in float.
 #include <catch2/catch.hpp>
-#include <silt/solver/pair.hpp>
+#include <silt/core/pair.hpp>
 #include <silt/viscosity/artificial.hpp>
 #include <silt/viscosity/concept.hpp>
 #include <silt/viscosity/laminar.hpp>

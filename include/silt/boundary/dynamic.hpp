@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <silt/core/family.hpp>
+#include <silt/core/fields.hpp>
+#include <silt/core/types.hpp>
 
 namespace silt::boundary {
 
@@ -16,9 +18,13 @@ namespace silt::boundary {
 struct Dynamic {
   using family = silt::family::boundary;
   static constexpr bool in_sph_sums = true;
-  static constexpr bool no_slip = false;
-  /// Whether the solver sets the boundary pressure from the fluid (boundary::Extrapolated).
-  static constexpr bool extrapolated_pressure = false;
+
+  /// A wall particle shows its prescribed velocity.
+  template <class Particles>
+  [[nodiscard]] const auto& viscous_velocity(Index j, bool /*fluid_j*/,
+                                             const Particles& particles) const {
+    return particles.template get<field::Velocity>()[j];
+  }
 
   template <class Scalar>
   [[nodiscard]] Scalar correct_density(Scalar density, Scalar rest_density) const {

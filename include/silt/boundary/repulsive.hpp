@@ -9,8 +9,8 @@
 #include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/pair.hpp>
 #include <silt/core/validate.hpp>
-#include <silt/solver/pair.hpp>
 
 namespace silt::boundary {
 
@@ -33,12 +33,26 @@ struct Repulsive {
   using family = silt::family::boundary;
   using fields = detail::TypeList<field::WallNormal>;
   static constexpr bool in_sph_sums = false;
-  static constexpr bool no_slip = false;
-  static constexpr bool extrapolated_pressure = false;
 
   double wall_spacing = 0.0;       ///< db, spacing of the wall particles, m
   double still_water_level = 0.0;  ///< elevation of the still free surface, m
   double water_depth = 0.0;        ///< h_0, still-water depth, m
+
+  /// The force of wall particle pair.j on fluid particle pair.i, from j's normal and i's
+  /// elevation in `particles`.
+  template <int Dim, class Scalar, class Particles>
+  [[nodiscard]] Vec<Dim, Scalar> wall_force(const Pair<Dim, Scalar>& pair,
+                                            const Particles& particles) const {
+    return acceleration(pair, particles.template get<field::WallNormal>()[pair.j],
+                        particles.template get<field::Position>()[pair.i][Dim - 1]);
+  }
+
+  /// Wall particles take no part in the viscous terms; a particle shows its own velocity.
+  template <class Particles>
+  [[nodiscard]] const auto& viscous_velocity(Index j, bool /*fluid_j*/,
+                                             const Particles& particles) const {
+    return particles.template get<field::Velocity>()[j];
+  }
 
   template <int Dim, class Scalar>
   [[nodiscard]] Vec<Dim, Scalar> acceleration(const Pair<Dim, Scalar>& pair,

@@ -18,5 +18,6 @@ struct rheology {};            ///< Apparent viscosity eta(|gamma_dot|, p) of on
 struct phases {};              ///< Materials in the flow: one fluid, or water and sediment.
 struct effective_pressure {};  ///< Pressure that drives the sediment rheology.
 struct viscous_stage {};       ///< How the viscous term is integrated: explicit or implicit.
+struct transport {};           ///< Scalars carried by the flow with rates of their own (none).
 
 }  // namespace silt::family

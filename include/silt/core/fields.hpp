@@ -5,8 +5,12 @@
 /// allocates exactly the union of what its policies ask for.
 #pragma once
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <silt/core/types.hpp>
+#include <string>
+#include <string_view>
 
 namespace silt::field {
 
@@ -93,25 +97,25 @@ struct DensityRate {
   static constexpr bool output = true;
   static constexpr bool transient = true;
 };
-/// Start-of-step copies kept by two-stage integrators.
-struct PositionStart {
+/// The start-of-step copy of field Tag that a two-stage integrator keeps (every integrated field
+/// has one, see core/integrated.hpp; PredictorCorrector also keeps the positions').
+template <class Tag>
+struct Start {
   template <int Dim, class Scalar>
-  using type = Vec<Dim, Scalar>;
-  static constexpr const char* name = "position_start";
-  static constexpr bool output = false;
-  static constexpr bool transient = true;
-};
-struct VelocityStart {
-  template <int Dim, class Scalar>
-  using type = Vec<Dim, Scalar>;
-  static constexpr const char* name = "velocity_start";
-  static constexpr bool output = false;
-  static constexpr bool transient = true;
-};
-struct DensityStart {
-  template <int Dim, class Scalar>
-  using type = Scalar;
-  static constexpr const char* name = "density_start";
+  using type = typename Tag::template type<Dim, Scalar>;
+
+ private:
+  static constexpr std::string_view prefix = "start_";
+  static constexpr std::size_t length = std::char_traits<char>::length(Tag::name);
+  static constexpr auto storage = [] {
+    std::array<char, prefix.size() + length + 1> text{};
+    for (std::size_t k = 0; k < prefix.size(); ++k) text[k] = prefix[k];
+    for (std::size_t k = 0; k < length; ++k) text[prefix.size() + k] = Tag::name[k];
+    return text;
+  }();
+
+ public:
+  static constexpr const char* name = storage.data();  ///< "start_<name of Tag>"
   static constexpr bool output = false;
   static constexpr bool transient = true;
 };
@@ -157,7 +161,7 @@ struct Phase {
   static constexpr bool transient = false;
 };
 /// Pressure that drives a sediment particle's rheology, P_eff = P_t - P_pw (paper Eqs. 20, 25),
-/// Pa; equal to the pressure for water particles.
+/// Pa; 0 for water and boundary particles, which carry no effective stress.
 struct EffectivePressure {
   template <int Dim, class Scalar>
   using type = Scalar;

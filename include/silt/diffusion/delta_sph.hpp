@@ -4,8 +4,8 @@
 #pragma once
 
 #include <silt/core/family.hpp>
+#include <silt/core/pair.hpp>
 #include <silt/core/validate.hpp>
-#include <silt/solver/pair.hpp>
 
 namespace silt::diffusion {
 

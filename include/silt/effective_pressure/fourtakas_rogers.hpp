@@ -8,7 +8,7 @@
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
 #include <silt/core/types.hpp>
-#include <span>
+#include <silt/effective_pressure/concept.hpp>
 
 namespace silt::effective_pressure {
 
@@ -25,10 +25,16 @@ struct FourtakasRogers {
   using fields = detail::TypeList<field::EffectivePressure>;
   static constexpr bool enabled = true;
 
-  /// Nothing to prepare: the pore pressure is local.
-  template <int Dim, class Scalar, class Phases>
-  void update(std::span<const Vec<Dim, Scalar>>, std::span<const field::Kind>,
-              const Box<Dim, Scalar>&, Scalar, const Phases&) {}
+  /// P_eff of every particle (effective_pressure::subtract_pore_pressure).
+  template <class Particles, class Materials, int Dim, class Scalar>
+  void update(Particles& particles, const Materials& materials, const Box<Dim, Scalar>& /*domain*/,
+              Scalar /*spacing*/, Scalar gravity) const {
+    const auto& x = particles.template get<field::Position>();
+    const auto& rho = particles.template get<field::Density>();
+    effective_pressure::subtract_pore_pressure(particles, materials, [&](Index i) {
+      return pore_pressure(x[i], rho[i], materials, gravity);
+    });
+  }
 
   /// P_pw of a sediment particle at x of density rho (Eq. 21), Pa.
   template <int Dim, class Scalar, class Phases>

@@ -13,6 +13,7 @@
 #include <silt/core/fields.hpp>
 #include <silt/core/types.hpp>
 #include <silt/core/validate.hpp>
+#include <silt/effective_pressure/concept.hpp>
 #include <span>
 #include <vector>
 
@@ -26,7 +27,8 @@ namespace silt::effective_pressure {
 /// the top of the flow, so z_fs is the top of the fluid (either phase) in the column: the top
 /// particle's elevation plus dx/2. Columns are `column_width` particle spacings wide (in 3D
 /// square in x and y) and tile the solver's domain; update() rebuilds every column's surface in
-/// one pass over the particles, at every force evaluation, so the surface follows the flow.
+/// one pass over the particles at every force evaluation, so the surface follows the flow, and
+/// then stores P_eff (effective_pressure::subtract_pore_pressure).
 class TerzaghiColumn {
  public:
   using family = silt::family::effective_pressure;
@@ -35,10 +37,23 @@ class TerzaghiColumn {
 
   double column_width = 1.0;  ///< column width in particle spacings
 
+  /// The column surfaces from the particles now, then P_eff of every particle.
+  template <class Particles, class Materials, int Dim, class Scalar>
+  void update(Particles& particles, const Materials& materials, const Box<Dim, Scalar>& domain,
+              Scalar spacing, Scalar gravity) {
+    const auto& x = particles.template get<field::Position>();
+    const auto& kind = particles.template get<field::ParticleKind>();
+    update_surfaces(std::span<const Vec<Dim, Scalar>>(x.data(), x.size()),
+                    std::span<const field::Kind>(kind.data(), kind.size()), domain, spacing);
+    effective_pressure::subtract_pore_pressure(particles, materials, [&](Index i) {
+      return pore_pressure(x[i], Scalar(0), materials, gravity);
+    });
+  }
+
   /// Finds the free-surface elevation of every column from the fluid particles' positions.
-  template <int Dim, class Scalar, class Phases>
-  void update(std::span<const Vec<Dim, Scalar>> x, std::span<const field::Kind> kind,
-              const Box<Dim, Scalar>& domain, Scalar spacing, const Phases& /*phases*/) {
+  template <int Dim, class Scalar>
+  void update_surfaces(std::span<const Vec<Dim, Scalar>> x, std::span<const field::Kind> kind,
+                       const Box<Dim, Scalar>& domain, Scalar spacing) {
     half_spacing_ = 0.5 * static_cast<double>(spacing);
     width_ = column_width * static_cast<double>(spacing);
     std::size_t total = 1;

@@ -7,34 +7,33 @@
 #include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/integrator/concept.hpp>
 
 namespace silt::integrator {
 
 /// Predictor-corrector scheme of Monaghan (2005, Rep. Prog. Phys. 68) as in SPHysics
-/// (Gomez-Gesteira et al. 2012). With F = (a, D rho / Dt, v):
+/// (Gomez-Gesteira et al. 2012). With phi every integrated field (velocity, density, ...) and F
+/// its rate:
 ///   predictor  phi^{n+1/2} = phi^n + dt/2 F^n,
 ///   corrector  phi^{n+1/2} = phi^n + dt/2 F^{n+1/2},
 ///   final      phi^{n+1}   = 2 phi^{n+1/2} - phi^n.
 /// The step dt comes from the rates at t^n. Two force evaluations per step. Positions advance
-/// with the mean of the start and end velocities; an implicit viscous stage (Solver::
-/// solve_viscosity) acts on each stage's velocity before they do.
+/// with the mean of the start and end velocities; an implicit viscous stage (the system's
+/// solve_implicit) acts on each stage's velocity before they do.
 struct PredictorCorrector {
   using family = silt::family::integrator;
-  using fields = detail::TypeList<field::PositionStart, field::VelocityStart, field::DensityStart>;
+  using fields = detail::TypeList<field::Start<field::Position>>;
 
   /// Advances `system` by one step and returns the step taken.
   template <class System>
   auto advance(System& system) const {
     using Scalar = typename System::scalar_type;
+    using Integrated = typename System::integrated;
     auto& p = system.particles();
     auto& x = p.template get<field::Position>();
     auto& v = p.template get<field::Velocity>();
-    auto& rho = p.template get<field::Density>();
-    auto& x0 = p.template get<field::PositionStart>();
-    auto& v0 = p.template get<field::VelocityStart>();
-    auto& rho0 = p.template get<field::DensityStart>();
-    const auto& a = p.template get<field::Acceleration>();
-    const auto& drho = p.template get<field::DensityRate>();
+    auto& x0 = p.template get<field::Start<field::Position>>();
+    const auto& v0 = p.template get<field::Start<field::Velocity>>();
     const auto n = static_cast<std::int64_t>(p.size());
 
     const Scalar dt = system.evaluate_rates();
@@ -42,12 +41,15 @@ struct PredictorCorrector {
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
       x0[i] = x[i];
-      v0[i] = v[i];
-      rho0[i] = rho[i];
-      v[i] = v0[i] + half * a[i];
-      rho[i] = rho0[i] + half * drho[i];
+      integrated_for_each(Integrated{}, [&](auto f) {
+        using F = decltype(f);
+        auto& value = p.template get<typename F::field>();
+        auto& start = p.template get<field::Start<typename F::field>>();
+        start[i] = value[i];
+        value[i] = start[i] + half * p.template get<typename F::rate>()[i];
+      });
     }
-    system.solve_viscosity(half);  // an implicit viscous stage, before positions move
+    system.solve_implicit(half);  // an implicit viscous stage, before positions move
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) x[i] = x0[i] + half * v0[i];
     system.end_stage();
@@ -55,10 +57,14 @@ struct PredictorCorrector {
     system.evaluate_rates();
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      v[i] = v0[i] + dt * a[i];
-      rho[i] = rho0[i] + dt * drho[i];
+      integrated_for_each(Integrated{}, [&](auto f) {
+        using F = decltype(f);
+        p.template get<typename F::field>()[i] =
+            p.template get<field::Start<typename F::field>>()[i] +
+            dt * p.template get<typename F::rate>()[i];
+      });
     }
-    system.solve_viscosity(dt);
+    system.solve_implicit(dt);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i)
       x[i] = x0[i] + half * (v0[i] + v[i]);  // = 2 x^{n+1/2} - x^n, x^{n+1/2} with the mean v
@@ -71,9 +77,11 @@ struct PredictorCorrector {
   template <class System>
   void restore_start(System& system) const {
     auto& p = system.particles();
-    p.template get<field::Position>() = p.template get<field::PositionStart>();
-    p.template get<field::Velocity>() = p.template get<field::VelocityStart>();
-    p.template get<field::Density>() = p.template get<field::DensityStart>();
+    p.template get<field::Position>() = p.template get<field::Start<field::Position>>();
+    integrated_for_each(typename System::integrated{}, [&](auto f) {
+      using F = decltype(f);
+      p.template get<typename F::field>() = p.template get<field::Start<typename F::field>>();
+    });
   }
 
   void validate() const {}

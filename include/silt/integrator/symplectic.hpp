@@ -4,45 +4,48 @@
 #pragma once
 
 #include <cstdint>
-#include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/integrated.hpp>
+#include <silt/integrator/concept.hpp>
+#include <type_traits>
 
 namespace silt::integrator {
 
-/// Symplectic scheme (Leimkuhler, Reich & Skeel 1996; Crespo et al. 2015, DualSPHysics):
-///   half step  x^{n+1/2} = x^n + dt/2 v^n, v^{n+1/2} = v^n + dt/2 a^n, rho^{n+1/2} = rho^n + dt/2
-///   D^n, full step  v^{n+1} = v^n + dt a^{n+1/2}, x^{n+1} = x^{n+1/2} + dt/2 v^{n+1},
-///              rho^{n+1} = rho^n (2 - eps) / (2 + eps), eps = -(D^{n+1/2} / rho^{n+1/2}) dt.
+/// Symplectic scheme (Leimkuhler, Reich & Skeel 1996; Crespo et al. 2015, DualSPHysics), with
+/// phi every integrated field and F its rate:
+///   half step  x^{n+1/2} = x^n + dt/2 v^n,  phi^{n+1/2} = phi^n + dt/2 F^n,
+///   full step  phi^{n+1} = phi^n + dt F^{n+1/2},  x^{n+1} = x^{n+1/2} + dt/2 v^{n+1},
+/// except that a field of integrated_form::Relative (the density) closes with
+///   rho^{n+1} = rho^n (2 - eps) / (2 + eps),  eps = -(D^{n+1/2} / rho^{n+1/2}) dt.
 /// Second order and time reversible. Two force evaluations per step. An implicit viscous stage
-/// (Solver::solve_viscosity) acts on each velocity update before the positions that follow.
+/// (the system's solve_implicit) acts on each velocity update before the positions that follow.
 struct Symplectic {
   using family = silt::family::integrator;
-  using fields = detail::TypeList<field::VelocityStart, field::DensityStart>;
 
   template <class System>
   auto advance(System& system) const {
     using Scalar = typename System::scalar_type;
+    using Integrated = typename System::integrated;
     auto& p = system.particles();
     auto& x = p.template get<field::Position>();
-    auto& v = p.template get<field::Velocity>();
-    auto& rho = p.template get<field::Density>();
-    auto& v0 = p.template get<field::VelocityStart>();
-    auto& rho0 = p.template get<field::DensityStart>();
-    const auto& a = p.template get<field::Acceleration>();
-    const auto& drho = p.template get<field::DensityRate>();
+    const auto& v = p.template get<field::Velocity>();
+    const auto& v0 = p.template get<field::Start<field::Velocity>>();
     const auto n = static_cast<std::int64_t>(p.size());
 
     const Scalar dt = system.evaluate_rates();
     const Scalar half = Scalar(0.5) * dt;
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      v0[i] = v[i];
-      rho0[i] = rho[i];
-      v[i] = v0[i] + half * a[i];
-      rho[i] = rho0[i] + half * drho[i];
+      integrated_for_each(Integrated{}, [&](auto f) {
+        using F = decltype(f);
+        auto& value = p.template get<typename F::field>();
+        auto& start = p.template get<field::Start<typename F::field>>();
+        start[i] = value[i];
+        value[i] = start[i] + half * p.template get<typename F::rate>()[i];
+      });
     }
-    system.solve_viscosity(half);  // an implicit viscous stage, before positions move
+    system.solve_implicit(half);  // an implicit viscous stage, before positions move
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) x[i] += half * v0[i];
     system.end_stage();
@@ -50,11 +53,20 @@ struct Symplectic {
     system.evaluate_rates();
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
-      v[i] = v0[i] + dt * a[i];
-      const Scalar eps = -drho[i] / rho[i] * dt;
-      rho[i] = rho0[i] * (Scalar(2) - eps) / (Scalar(2) + eps);
+      integrated_for_each(Integrated{}, [&](auto f) {
+        using F = decltype(f);
+        auto& value = p.template get<typename F::field>();
+        const auto& start = p.template get<field::Start<typename F::field>>();
+        const auto& rate = p.template get<typename F::rate>();
+        if constexpr (std::is_same_v<typename F::form, integrated_form::Relative>) {
+          const Scalar eps = -rate[i] / value[i] * dt;
+          value[i] = start[i] * (Scalar(2) - eps) / (Scalar(2) + eps);
+        } else {
+          value[i] = start[i] + dt * rate[i];
+        }
+      });
     }
-    system.solve_viscosity(dt);
+    system.solve_implicit(dt);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) x[i] += half * v[i];
     system.end_stage();

@@ -26,7 +26,7 @@ namespace silt::neighbour {
 /// ```cpp
 /// CellList<2, double> cells({domain, support_radius, {true, false}});
 /// cells.build(x, order);                    // counting sort into cells
-/// apply_permutation(x, order, scratch);     // ... and to every other particle field
+/// apply_permutation(x, order, buffer);      // ... and to every other particle field
 /// #pragma omp parallel for
 /// for (Index i = 0; i < n; ++i)
 ///   cells.for_each_neighbour(i, x, [&](Index j, const Vec<2, double>& r_ij, double r_sq) {});

@@ -32,8 +32,8 @@ namespace silt::neighbour {
 /// While valid(), for_each_neighbour visits exactly the neighbours, in exactly the order, with
 /// exactly the r_ij that CellList::for_each_neighbour gives on the cells the list was filled
 /// from: the list only spares the passes the candidates of the adjacent cells that lie far
-/// outside the support (about 60% of them in 2D). The skin changes no result, only how often
-/// the list is refilled.
+/// outside the support (most of them). The skin changes no result, only how often the list is
+/// refilled.
 template <int Dim, class Scalar>
 requires SupportedDim<Dim> && SupportedScalar<Scalar>
 class VerletList {

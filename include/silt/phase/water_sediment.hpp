@@ -9,11 +9,12 @@
 #include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/pair.hpp>
+#include <silt/core/strain_rate.hpp>
 #include <silt/core/validate.hpp>
 #include <silt/eos/tait.hpp>
 #include <silt/rheology/concept.hpp>
 #include <silt/rheology/newtonian.hpp>
-#include <silt/solver/pair.hpp>
 #include <silt/viscosity/laminar.hpp>
 
 namespace silt::phase {
@@ -25,33 +26,44 @@ inline constexpr std::uint8_t sediment = 1;
 /// Water (phase 0) and a saturated sediment (phase 1) in one solver, after the paper's two-phase
 /// model. Each phase has its own Tait equation of state (Eq. 19: reference density and sound
 /// speed) and its own rheology, so a composition that names this policy names no
-/// equation_of_state or viscosity policy beside it. The solver then
-/// - takes each particle's mass and rest density from its phase;
-/// - evaluates continuity in the volume form D rho_i / Dt = rho_i sum_j (m_j / rho_j) v_ij .
+/// equation_of_state or viscosity policy beside it. It
+/// - gives each particle the mass and rest density of its phase;
+/// - writes continuity in the volume form D rho_i / Dt = rho_i sum_j (m_j / rho_j) v_ij .
 ///   grad_i W_ij (Colagrossi & Landrini 2003, J. Comput. Phys. 191), which equals the paper's
 ///   Eq. 5 within one phase and does not mix the phases' densities across the interface;
 /// - writes the pressure term as m_j (P_i + P_j) / (rho_i rho_j) grad_i W_ij (Colagrossi &
 ///   Landrini 2003), which equals Eq. 6's m_j (P_i / rho_i^2 + P_j / rho_j^2) grad_i W_ij for
-///   equal densities: with Eq. 6's form a bed of rho_sat = 1890 kg/m^3 under still water churns
-///   within 0.3 s, and sediment rises 7 dx into the water in tests/sediment/two_phase_tank;
+///   equal densities: across the density jump of a sediment bed Eq. 6's form is unstable (the
+///   bed churns and sediment rises into the water, tests/sediment/two_phase_tank);
 /// - adds the interface term R_ij of Grenier et al. (2009, J. Comput. Phys. 228), the paper's
 ///   Eq. 10, to the pressure term of pairs of unlike phases:
 ///     R_ij = K (rho_d - rho_l) / (rho_d + rho_l) |(P_i + P_j) / (rho_i rho_j)|,
 ///   rho_d and rho_l the heavier and lighter reference densities, K = interface_coefficient;
-/// - gives each particle the viscosity of its phase's rheology, driven for sediment by the
+/// - gives each particle the viscosity of its phase's rheology, for sediment driven by the
 ///   effective pressure (the solver's effective_pressure policy), for water reduced near the
 ///   interface by the Owen mixture law (Eqs. 17-18, labels as corrected in NOTES.md):
 ///     nu_mix = nu_water / (1 + C rho_s / rho_f),  C = sum_j delta_j W_ij / sum_j W_ij,
 ///   over the fluid neighbours j != i, delta_j = 1 for sediment; and couples the phases through
 ///   the viscous pair term with the harmonic mean of Eq. 16;
-/// - applies density diffusion, where named, between particles of the same phase only.
+/// - lets density diffusion, where named, act between particles of the same phase only.
 /// Boundary particles belong to the water phase.
 template <class SedimentRheology, class WaterRheology = rheology::Newtonian>
 struct WaterSediment {
+  static_assert(RheologyPolicy<SedimentRheology, double> && RheologyPolicy<WaterRheology, double>,
+                "silt::phase::WaterSediment: a phase rheology does not satisfy "
+                "silt::RheologyPolicy (see silt/rheology/concept.hpp)");
   using family = silt::family::phases;
   using fields = detail::TypeList<field::Phase, field::StrainRate, field::DynamicViscosity,
                                   field::SolidConcentration>;
   static constexpr int count = 2;
+  /// The phase whose pressure is the pore pressure, and the grain skeleton's (effective_pressure).
+  static constexpr std::uint8_t pore_fluid_phase = water;
+  static constexpr std::uint8_t skeleton_phase = sediment;
+  /// The gradient pass gives every particle its eta, at fluid particles only.
+  static constexpr bool gradient_pass = true;
+  static constexpr bool wall_gradient = false;
+  /// Both phases' viscous pair terms are c_ij v_ij (viscous_stage::Implicit).
+  static constexpr bool linear_viscous_term = true;
 
   eos::Tait water_eos{};                 ///< water: rho_0 = 1000 kg/m^3 by default
   eos::Tait sediment_eos = saturated();  ///< saturated sediment: rho_0 = rho_sat
@@ -62,6 +74,103 @@ struct WaterSediment {
 
   [[nodiscard]] const eos::Tait& eos(std::uint8_t phase) const {
     return phase == sediment ? sediment_eos : water_eos;
+  }
+
+  template <class Particles>
+  [[nodiscard]] std::uint8_t phase_of(Index i, const Particles& particles) const {
+    return particles.template get<field::Phase>()[i];
+  }
+  /// The pressure of phase `phase` at its rest density, Pa.
+  template <class Scalar>
+  [[nodiscard]] Scalar rest_pressure(std::uint8_t phase) const {
+    return eos(phase).template pressure<Scalar>(static_cast<Scalar>(eos(phase).rest_density()));
+  }
+  /// Particle i's pressure from its density, by the equation of state of its phase.
+  template <class Particles>
+  void prepare(Index i, Particles& particles) const {
+    particles.template get<field::Pressure>()[i] =
+        eos(phase_of(i, particles)).pressure(particles.template get<field::Density>()[i]);
+  }
+  /// Sets particle i's pressure, and its density through its phase's equation of state.
+  template <class Scalar, class Particles>
+  void set_pressure(Index i, Scalar pressure, Particles& particles) const {
+    auto& p = particles.template get<field::Pressure>();
+    p[i] = pressure;
+    particles.template get<field::Density>()[i] = eos(phase_of(i, particles)).density(p[i]);
+  }
+
+  /// Continuity in the volume form (above): rho_i (m_j / rho_j) v_ij . grad_i W_ij.
+  template <class Scalar, class VecType>
+  [[nodiscard]] Scalar continuity(Scalar m_j, Scalar rho_i, Scalar rho_j, const VecType& v_ij,
+                                  const VecType& grad_w) const {
+    return rho_i * (m_j / rho_j) * v_ij.dot(grad_w);
+  }
+  /// The pressure term of Colagrossi & Landrini (above), with R_ij between unlike phases, to be
+  /// subtracted.
+  template <int Dim, class Scalar, class Particles>
+  [[nodiscard]] Vec<Dim, Scalar> pressure_acceleration(const Pair<Dim, Scalar>& pair, bool fluid_j,
+                                                       const Particles& particles) const {
+    const auto& phase = particles.template get<field::Phase>();
+    Scalar pressure_term = (pair.p_i + pair.p_j) * pair.inverse_density_product();
+    if (fluid_j && phase[pair.j] != phase[pair.i])
+      pressure_term += interface_term(pair.p_i, pair.p_j, pair.rho_i, pair.rho_j);
+    return (pair.m_j * pressure_term) * pair.grad_w;
+  }
+  /// Whether density diffusion joins fluid particles i and j: of the same phase.
+  template <int Dim, class Scalar, class Particles>
+  [[nodiscard]] bool same_material(const Pair<Dim, Scalar>& pair,
+                                   const Particles& particles) const {
+    const auto& phase = particles.template get<field::Phase>();
+    return phase[pair.j] == phase[pair.i];
+  }
+  /// The viscous pair term with each particle's eta (a boundary particle shows eta_i).
+  template <int Dim, class Scalar, class Particles>
+  [[nodiscard]] Vec<Dim, Scalar> viscous_acceleration(const Pair<Dim, Scalar>& pair, bool fluid_j,
+                                                      const Particles& particles) const {
+    const auto& eta = particles.template get<field::DynamicViscosity>();
+    return viscous_acceleration(pair, eta[pair.i], fluid_j ? eta[pair.j] : eta[pair.i]);
+  }
+
+  /// Gradient-pass sums of Eq. 18: sum_j W_ij over fluid neighbours, and over sediment ones.
+  template <int Dim, class Scalar>
+  struct GradientSums {
+    Scalar solid_weight = 0;
+    Scalar fluid_weight = 0;
+  };
+  template <int Dim, class Scalar, class Particles, class Kernel>
+  [[nodiscard]] GradientSums<Dim, Scalar> start_gradient(Index, const Particles&,
+                                                         const Kernel&) const {
+    return {};
+  }
+  template <class Sums, class Term, class Particles>
+  void add_gradient(Sums& sums, const Term& term, const Particles& particles) const {
+    if (!term.fluid_j) return;
+    const auto w = term.w();
+    sums.fluid_weight += w;
+    if (phase_of(term.j, particles) == sediment) sums.solid_weight += w;
+  }
+  template <class MatType, class Sums>
+  void correct_gradient(bool, MatType&, const Sums&) const {}
+  /// |gamma_dot_i|, C_i and eta_i of particle i from grad u_i (eta 0 for boundary particles).
+  /// Sediment sees its effective pressure where the solver stores one, water its pressure.
+  template <class MatType, class Sums, class Particles>
+  void finish_gradient(Index i, bool fluid_i, const MatType& grad_u, const Sums& sums,
+                       Particles& particles) const {
+    using Scalar = typename MatType::Scalar;
+    auto& strain_rate = particles.template get<field::StrainRate>()[i];
+    auto& concentration = particles.template get<field::SolidConcentration>()[i];
+    strain_rate = strain_rate_magnitude(grad_u);
+    concentration = sums.fluid_weight > 0 ? sums.solid_weight / sums.fluid_weight : Scalar(0);
+    const std::uint8_t phase = phase_of(i, particles);
+    Scalar pressure = particles.template get<field::Pressure>()[i];
+    if constexpr (Particles::template has<field::EffectivePressure>) {
+      if (phase == sediment) pressure = particles.template get<field::EffectivePressure>()[i];
+    }
+    particles.template get<field::DynamicViscosity>()[i] =
+        fluid_i
+            ? viscosity(phase, {strain_rate, pressure, particles.template get<field::Density>()[i]},
+                        concentration)
+            : Scalar(0);
   }
 
   /// The phase's apparent viscosity eta, Pa s; `concentration` is C of Eq. 18 (water only).

@@ -17,8 +17,8 @@ namespace silt {
 template <int Dim>
 struct SolverConfig {
   double particle_spacing = 0.0;  ///< dx, m (must match the scene's spacing)
-  /// h / dx. 2 by default: on a square lattice the Wendland C2 gradient moment is then
-  /// within 0.1% of one (2.6% at 1.3), and a tank at rest stays at rest (see docs).
+  /// h / dx. 2 by default: on a square lattice the Wendland C2 gradient moment is then close to
+  /// one and a tank at rest stays at rest (docs/accuracy-vs-time.md measures the others).
   double smoothing_ratio = 2.0;
   double cfl = 0.2;                           ///< Courant number of the time-step bound, (0, 1]
   Vec<Dim, double> gravity = gravity_down();  ///< m/s^2; the last axis points up

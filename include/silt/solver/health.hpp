@@ -10,20 +10,13 @@
 #include <cstdint>
 #include <limits>
 #include <silt/core/fields.hpp>
+#include <silt/core/simulation_error.hpp>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 
 namespace silt {
-
-/// Thrown when a simulation can no longer be trusted: a non-finite value, or a time step that
-/// collapsed below the floor. The message names the step, the time, the particle (its id and
-/// kind) and the field.
-class SimulationError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 namespace detail {
 
@@ -101,6 +94,23 @@ void check_inside_domain(const Particles& particles, const Box& domain,
           << (upper ? domain.upper[axis] : domain.lower[axis]) << " m (open the face with "
           << "SolverConfig::" << (upper ? "open_upper" : "open_lower") << " to let fluid out)";
   throw SimulationError(message.str());
+}
+
+/// The health guard after step `step` at `time` took `dt`: the state finite
+/// (check_finite_state), every fluid particle inside the domain's closed faces
+/// (check_inside_domain) and dt at or above SolverConfig::min_time_step; throws SimulationError.
+template <class Particles, class Box, class Config, class Scalar>
+void check_step(const Particles& particles, const Box& domain, const Config& config,
+                std::size_t step, double time, Scalar dt) {
+  check_finite_state(particles, step, time);
+  check_inside_domain(particles, domain, config.periodic, config.open_lower, config.open_upper,
+                      step, time);
+  if (!(static_cast<double>(dt) >= config.min_time_step)) {
+    std::ostringstream message;
+    message << "time step " << dt << " s at step " << step << ", t = " << time
+            << " s fell below min_time_step = " << config.min_time_step << " s";
+    throw SimulationError(message.str());
+  }
 }
 
 }  // namespace detail

@@ -7,9 +7,9 @@
 #include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/pair.hpp>
 #include <silt/core/strain_rate.hpp>
 #include <silt/core/validate.hpp>
-#include <silt/solver/pair.hpp>
 
 namespace silt::turbulence {
 
@@ -18,7 +18,7 @@ namespace silt::turbulence {
 ///   tau / rho = 2 nu_t S - (2/3) nu_t tr(S) I - (2/3) C_I dl^2 |S|^2 I,  nu_t = (C_s dl)^2 |S|,
 /// dl the particle spacing. It enters the momentum equation as the last term of Eq. 6:
 ///   a_i += m_j (tau_i / rho_i^2 + tau_j / rho_j^2) . grad_i W_ij.
-/// The solver computes grad u in a pass before the force loop, so the stress is not lagged.
+/// The stress comes from the gradient pass before the force pass, so it is not lagged.
 struct Sps {
   using family = silt::family::turbulence;
   using fields = detail::TypeList<field::SpsStress>;
@@ -40,6 +40,21 @@ struct Sps {
         Scalar(2.0 / 3.0) * (nu_t * strain.trace() +
                              static_cast<Scalar>(blin_constant) * spacing * spacing * strain_sq);
     return Scalar(2) * nu_t * strain - isotropic * Mat<Dim, Scalar>::Identity();
+  }
+
+  /// The gradient pass: particle i's tau / rho from its velocity gradient.
+  template <class MatType, class Particles>
+  void finish_gradient(Index i, const MatType& grad_u, typename MatType::Scalar spacing,
+                       Particles& particles) const {
+    particles.template get<field::SpsStress>()[i] = stress_over_density(grad_u, spacing);
+  }
+
+  /// The force pass: the pair term with both particles' stored tau / rho.
+  template <int Dim, class Scalar, class Particles>
+  [[nodiscard]] Vec<Dim, Scalar> pair_acceleration(const Pair<Dim, Scalar>& pair,
+                                                   const Particles& particles) const {
+    const auto& tau = particles.template get<field::SpsStress>();
+    return acceleration(pair, tau[pair.i], tau[pair.j]);
   }
 
   /// The stress-divergence pair term; tau_over_rho_* are the stored tau / rho.

@@ -4,8 +4,10 @@
 #pragma once
 
 #include <concepts>
+#include <silt/core/detail/always_inline.hpp>
 #include <silt/core/family.hpp>
-#include <silt/solver/pair.hpp>
+#include <silt/core/fields.hpp>
+#include <silt/core/pair.hpp>
 #include <type_traits>
 
 namespace silt {
@@ -34,6 +36,13 @@ inline constexpr bool linear_viscosity_v = !stress_form_viscosity_v<V> && requir
   requires V::linear_in_velocity;
 };
 
+/// Whether a per-particle viscosity policy also needs the gradient pass at boundary particles
+/// (`static constexpr bool wall_gradient = true;`, StressDivergence: their own stress).
+template <class V>
+inline constexpr bool wall_gradient_viscosity_v = requires {
+  requires V::wall_gradient;
+};
+
 /// A viscosity policy adds a pair term to the momentum equation of particle i:
 /// ```cpp
 /// struct MyViscosity {
@@ -47,7 +56,12 @@ inline constexpr bool linear_viscosity_v = !stress_form_viscosity_v<V> && requir
 /// A per-particle policy (`per_particle = true`) instead provides
 /// `Scalar particle_viscosity(const Mat<Dim, Scalar>& grad_u, Scalar pressure, Scalar density,
 /// Scalar& strain_rate) const` and `acceleration(pair, eta_i, eta_j)`; a stress-form one
-/// `Mat stress(grad_u, eta) const` and `acceleration(pair, tau_i, tau_j)`.
+/// `Mat stress(grad_u, eta) const` and `acceleration(pair, tau_i, tau_j)`. A per-particle
+/// policy takes part in the gradient pass (see viscosity::Rheological): `GradientSums<Dim,
+/// Scalar>`, `start_gradient<Dim, Scalar>(i, particles, kernel)`, `add_gradient(sums, term,
+/// particles)` for each neighbour (core/gradient_term.hpp), optionally
+/// `correct_gradient(fluid_i, grad_u, sums)`, and `finish_gradient(i, fluid_i, grad_u, sums,
+/// particles)`, which writes its fields.
 template <class V, int Dim, class Scalar>
 concept ViscosityPolicy = std::is_same_v<typename V::family, family::viscosity> &&
     requires(const V& v, double rest_density) {
@@ -70,5 +84,28 @@ concept ViscosityPolicy = std::is_same_v<typename V::family, family::viscosity> 
          : requires(const V& v, const Pair<Dim, Scalar>& pair) {
              { v.template acceleration<Dim, Scalar>(pair) } -> std::convertible_to<Vec<Dim, Scalar>>;
            });
+
+namespace viscosity {
+
+/// The viscous acceleration of particle pair.i from pair.j under policy `viscosity`, with each
+/// particle's eta or tau from `particles` where the policy stores them; a boundary particle j
+/// (fluid_j false) shows eta_i.
+template <class V, int Dim, class Scalar, class Particles>
+[[nodiscard]] SILT_ALWAYS_INLINE Vec<Dim, Scalar> pair_acceleration(const V& viscosity,
+                                                                    const Pair<Dim, Scalar>& pair,
+                                                                    bool fluid_j,
+                                                                    const Particles& particles) {
+  if constexpr (stress_form_viscosity_v<V>) {
+    const auto& tau = particles.template get<field::ViscousStress>();
+    return viscosity.acceleration(pair, tau[pair.i], tau[pair.j]);
+  } else if constexpr (per_particle_viscosity_v<V>) {
+    const auto& eta = particles.template get<field::DynamicViscosity>();
+    return viscosity.acceleration(pair, eta[pair.i], fluid_j ? eta[pair.j] : eta[pair.i]);
+  } else {
+    return viscosity.acceleration(pair);
+  }
+}
+
+}  // namespace viscosity
 
 }  // namespace silt

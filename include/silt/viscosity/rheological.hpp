@@ -6,9 +6,10 @@
 #include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/hydrostatic.hpp>
+#include <silt/core/pair.hpp>
 #include <silt/core/strain_rate.hpp>
 #include <silt/rheology/concept.hpp>
-#include <silt/solver/pair.hpp>
 #include <silt/viscosity/laminar.hpp>
 
 namespace silt::viscosity {
@@ -29,14 +30,14 @@ namespace silt::viscosity {
 /// instead of p_i. WCSPH pressure carries particle-scale noise of the order of the hydrostatic
 /// pressure in a thin flowing layer, and turns negative there, where mu(I) gives no friction at
 /// all; the average removes most of it. The g . r_ij term makes it exact at rest even where a
-/// free surface cuts the kernel (tests/viscosity/averaged_pressure: 6e-5 of rho g H; a plain
-/// average reads the deeper, higher pressures there, 2.9% off, and a 45 deg heap then stops
-/// above its repose angle). Measured in the granular collapse (Lajeunesse et al. 2005,
-/// examples/granular_collapse, with boundary::Extrapolated): the runout changes by 1.3% from
-/// dx = l0/25 to l0/50 with it, by 8.3% without it. Multi-phase solvers use each particle's own
-/// (effective) pressure.
+/// free surface cuts the kernel (tests/viscosity/averaged_pressure; a plain average reads the
+/// deeper, higher pressures there). Its effect on the granular collapse is in
+/// docs/validation.md. Multi-phase solvers use each particle's own (effective) pressure.
 template <class Rheology>
 struct Rheological {
+  static_assert(RheologyPolicy<Rheology, double> && RheologyPolicy<Rheology, float>,
+                "silt::viscosity::Rheological: the rheology does not satisfy silt::RheologyPolicy "
+                "(see silt/rheology/concept.hpp)");
   using family = silt::family::viscosity;
   using fields = detail::TypeList<field::StrainRate, field::DynamicViscosity>;
   static constexpr bool per_particle = true;
@@ -59,6 +60,45 @@ struct Rheological {
     return morris_coefficient(harmonic_mean(eta_i, eta_j), pair.m_j, pair.r_dot_grad(),
                               pair.inverse_distance_sq(), pair.inverse_density_product()) *
            pair.v_ij;
+  }
+
+  /// Gradient-pass sums: the averaged pressure's numerator and denominator, from i itself.
+  template <int Dim, class Scalar>
+  struct GradientSums {
+    Scalar pressure_sum;
+    Scalar weight_sum;
+  };
+  template <int Dim, class Scalar, class Particles, class Kernel>
+  [[nodiscard]] GradientSums<Dim, Scalar> start_gradient(Index i, const Particles& particles,
+                                                         const Kernel& kernel) const {
+    const auto& m = particles.template get<field::Mass>();
+    const auto& rho = particles.template get<field::Density>();
+    const Scalar self_weight = kernel.value(Scalar(0)) * m[i] / rho[i];
+    return {self_weight * particles.template get<field::Pressure>()[i], self_weight};
+  }
+  /// Adds neighbour term.j of fluid particle term.i to the averaged pressure.
+  template <class Sums, class Term, class Particles>
+  void add_gradient(Sums& sums, const Term& term, const Particles& particles) const {
+    if (!term.fluid_i) return;
+    const auto w = term.volume_j * term.w();
+    sums.pressure_sum += w * carried_pressure(particles.template get<field::Pressure>()[term.j],
+                                              particles.template get<field::Density>()[term.j],
+                                              term.gravity, term.r_ij);
+    sums.weight_sum += w;
+  }
+  /// eta_i and |gamma_dot_i| of particle i from grad u_i (0 for boundary particles).
+  template <class MatType, class Sums, class Particles>
+  void finish_gradient(Index i, bool fluid_i, const MatType& grad_u, const Sums& sums,
+                       Particles& particles) const {
+    using Scalar = typename MatType::Scalar;
+    auto& strain_rate = particles.template get<field::StrainRate>()[i];
+    strain_rate = 0;
+    Scalar pressure = particles.template get<field::Pressure>()[i];
+    if (averaged_pressure) pressure = sums.pressure_sum / sums.weight_sum;
+    particles.template get<field::DynamicViscosity>()[i] =
+        fluid_i ? particle_viscosity(grad_u, pressure, particles.template get<field::Density>()[i],
+                                     strain_rate)
+                : Scalar(0);
   }
 
   [[nodiscard]] double max_kinematic_viscosity(double rest_density) const {

@@ -12,6 +12,13 @@ namespace silt::viscous_stage {
 struct Explicit {
   using family = silt::family::viscous_stage;
   static constexpr bool implicit = false;
+  template <int Dim, class Scalar>
+  struct Workspace {};
+
+  /// Nothing to solve.
+  template <class System, class Workspace, class Scalar>
+  void solve(System&, Workspace&, Scalar) const {}
+
   void validate() const {}
 };
 

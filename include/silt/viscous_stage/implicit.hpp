@@ -3,11 +3,22 @@
 /// The viscous term integrated implicitly (backward Euler), solved by conjugate gradient.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
 #include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/pair.hpp>
+#include <silt/core/simulation_error.hpp>
 #include <silt/core/validate.hpp>
+#include <silt/viscous_stage/conjugate_gradient.hpp>
+#include <silt/viscous_stage/row_blocks.hpp>
+#include <span>
+#include <sstream>
 #include <type_traits>
+#include <vector>
 
 namespace silt::viscous_stage {
 
@@ -34,6 +45,10 @@ namespace silt::viscous_stage {
 /// after the corrector's (dt), each before positions move; positions then advance with the
 /// mean of the start and solved velocities. Symplectic solves after each of its velocity
 /// updates (dt/2, then dt), before the positions that use the new velocity.
+///
+/// The system it solves on gives particles(), kernel(), neighbours() (for_each_neighbour),
+/// materials() (viscous_acceleration: the pair term whose value for v_ij = e_x is c_ij e_x),
+/// boundary() (viscous_velocity), pair_constants(), evaluate_gradients(), steps() and time().
 struct Implicit {
   using family = silt::family::viscous_stage;
   using fields = detail::TypeList<field::ViscousAcceleration>;
@@ -43,10 +58,138 @@ struct Implicit {
   int max_iterations = 2000;  ///< CG iterations before the solve counts as failed, >= 1
   int picard_iterations = 0;  ///< extra solves with eta from the solved velocity, in [0, 10]
 
+  /// The matrix, right-hand side, CG work vectors and statistics, kept from solve to solve.
+  template <int Dim, class Scalar>
+  struct Workspace {
+    /// M + dt K: diagonal m_i + dt sum_j w_ij (1 for boundary rows), and an entry dt w_ij for
+    /// each fluid neighbour j of a fluid particle i (the matrix holds -dt w_ij)
+    RowBlocks<Dim, Scalar> matrix;
+    std::vector<Vec<Dim, Scalar>> rhs;        ///< m_i v*_i + dt sum_walls w_ij v_w (0 for walls)
+    std::vector<Vec<Dim, Scalar>> predicted;  ///< v*, the velocities before the solve
+    CgWorkspace<Dim, Scalar> work;
+    struct Statistics {
+      std::size_t solves = 0;      ///< CG solves so far
+      std::size_t iterations = 0;  ///< their iterations, in all
+      int max_iterations = 0;      ///< the most any one took
+      SolveReport last{};          ///< the last solve
+    } statistics;
+  };
+
+  /// Solves (M + dt K) v = M v* + dt K_w v_w for the fluid velocities v* now in the particle
+  /// arrays; throws SimulationError (the velocities back at v*) if CG does not converge.
+  template <class System, int Dim, class Scalar>
+  void solve(System& system, Workspace<Dim, Scalar>& workspace, Scalar dt) const {
+    auto& particles = system.particles();
+    auto& v = particles.template get<field::Velocity>();
+    auto& a_viscous = particles.template get<field::ViscousAcceleration>();
+    const auto& kind = particles.template get<field::ParticleKind>();
+    const auto n = static_cast<std::int64_t>(particles.size());
+    workspace.predicted = v;
+    for (int pass = 0; pass <= picard_iterations; ++pass) {
+      if (pass > 0) system.evaluate_gradients();  // eta from the solved velocity
+      assemble(system, workspace, dt);
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i) {  // warm start: the last solve's viscous acceleration
+        if (kind[i] == field::Kind::fluid)
+          v[i] = workspace.predicted[i] + dt * a_viscous[i];
+        else
+          v[i].setZero();  // boundary rows are the identity with a zero right-hand side
+      }
+      const auto report = conjugate_gradient<Dim, Scalar>(
+          [&](std::span<const Vec<Dim, Scalar>> in, std::span<Vec<Dim, Scalar>> out) {
+            workspace.matrix.multiply(in, out);
+          },
+          std::span<const Scalar>(workspace.matrix.diagonal),
+          std::span<const Vec<Dim, Scalar>>(workspace.rhs), std::span<Vec<Dim, Scalar>>(v),
+          tolerance, max_iterations, workspace.work);
+#pragma omp parallel for schedule(static)
+      for (std::int64_t i = 0; i < n; ++i)  // boundary particles keep their prescribed velocity
+        if (kind[i] != field::Kind::fluid) v[i] = workspace.predicted[i];
+      auto& statistics = workspace.statistics;
+      ++statistics.solves;
+      statistics.iterations += static_cast<std::size_t>(report.iterations);
+      statistics.max_iterations = std::max(statistics.max_iterations, report.iterations);
+      statistics.last = report;
+      if (!report.converged) {
+        v = workspace.predicted;
+        std::ostringstream message;
+        message << "the implicit viscous solve did not converge at step " << system.steps() + 1
+                << ", t = " << system.time() << " s: relative residual " << report.residual
+                << " after " << report.iterations << " iterations, above tolerance " << tolerance
+                << " (raise viscous_stage::Implicit.max_iterations, or check eta_max)";
+        throw SimulationError(message.str());
+      }
+    }
+#pragma omp parallel for schedule(static)
+    for (std::int64_t i = 0; i < n; ++i)
+      if (kind[i] == field::Kind::fluid) a_viscous[i] = (v[i] - workspace.predicted[i]) / dt;
+  }
+
   void validate() const {
     require_in_range("viscous_stage::Implicit.tolerance", tolerance, 0.0, 0.1, true);
     require_in_range("viscous_stage::Implicit.max_iterations", max_iterations, 1, 1e7);
     require_in_range("viscous_stage::Implicit.picard_iterations", picard_iterations, 0, 10);
+  }
+
+ private:
+  /// Fills the workspace with M + dt K, its diagonal and the right-hand side M v* + dt K_w v_w,
+  /// in one pass: each block of rows gets the fluid neighbours of its fluid particles (boundary
+  /// rows are the identity and have none). Each w_ij comes from the materials' viscous pair
+  /// term, which is c_ij v_ij: its value for v_ij = e_x gives c_ij (<= 0).
+  template <class System, int Dim, class Scalar>
+  static void assemble(const System& system, Workspace<Dim, Scalar>& workspace, Scalar dt) {
+    using VecType = Vec<Dim, Scalar>;
+    const auto& particles = system.particles();
+    const auto& x = particles.template get<field::Position>();
+    const auto& rho = particles.template get<field::Density>();
+    const auto& p = particles.template get<field::Pressure>();
+    const auto& m = particles.template get<field::Mass>();
+    const auto& kind = particles.template get<field::ParticleKind>();
+    const auto& materials = system.materials();
+    const auto& boundary = system.boundary();
+    const auto& kernel = system.kernel();
+    const auto& neighbours = system.neighbours();
+    const std::span<const VecType> positions(x.data(), x.size());
+    const auto is_fluid = [&](Index j) { return kind[j] == field::Kind::fluid; };
+    const auto constants = system.pair_constants();
+    const VecType unit = VecType::UnitX();
+    auto& matrix = workspace.matrix;
+    matrix.reset(particles.size());
+    workspace.rhs.resize(particles.size());
+    const std::int64_t blocks = matrix.block_count();
+#pragma omp parallel for schedule(static)
+    for (std::int64_t b = 0; b < blocks; ++b) {
+      auto& block = matrix.block(b);
+      for (auto i = static_cast<Index>(block.first); i < block.last; ++i) {
+        if (!is_fluid(i)) {
+          matrix.diagonal[i] = 1;
+          workspace.rhs[i].setZero();
+          block.end_row();
+          continue;
+        }
+        const auto& k = constants[materials.phase_of(i, particles)];
+        Scalar diagonal = m[i];
+        VecType rhs = m[i] * workspace.predicted[i];
+        neighbours.for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
+          const bool fluid_j = is_fluid(j);
+          if constexpr (!System::Boundary::in_sph_sums) {
+            if (!fluid_j) return;  // walls outside the sums carry no viscous term
+          }
+          const VecType grad_w = kernel.gradient_factor(std::sqrt(r_sq)) * r_ij;
+          const Pair<Dim, Scalar> pair{i,      j,      r_ij, r_sq, grad_w, unit,
+                                       rho[i], rho[j], p[i], p[j], m[j],   k};
+          const Scalar w = -dt * m[i] * materials.viscous_acceleration(pair, fluid_j, particles)[0];
+          diagonal += w;
+          if (fluid_j)
+            block.add(j, w);
+          else
+            rhs += w * boundary.viscous_velocity(j, false, particles);
+        });
+        block.end_row();
+        matrix.diagonal[i] = diagonal;
+        workspace.rhs[i] = rhs;
+      }
+    }
   }
 };
 

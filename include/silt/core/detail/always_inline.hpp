@@ -6,9 +6,7 @@
 /// Marks the functions between a pair loop and its per-pair body (the cell list's neighbour
 /// visit and its distance scan), so that the body is inlined into the loop however large the
 /// translation unit is. Without it GCC's unit-growth limits leave them out of line in a program
-/// that instantiates many solver types: in bench/accuracy_cost, with about thirty, a water
-/// dam-break step (one thread, L/50) took 9.2 ms without it and 8.3 ms with it (three
-/// interleaved runs each), against about 7 ms for the same solver alone in bench/solver_step.
+/// that instantiates many solver types (docs/throughput.md, "Why the code is shaped so").
 #if defined(__GNUC__) || defined(__clang__)
 #define SILT_ALWAYS_INLINE [[gnu::always_inline]] inline
 /// After a lambda's parameter list: `[&](int j) SILT_ALWAYS_INLINE_LAMBDA { ... }`.

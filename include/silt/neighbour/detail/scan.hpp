@@ -25,7 +25,7 @@ struct CandidateRange {
 /// good part of the candidates, about two thirds of which miss in a 2D stencil); g then runs over
 /// the buffer, r_sq recomputed by the same expression. The buffer spans all the ranges, so that
 /// g is inlined at one place only and the caller's sums stay in registers (with one call of g
-/// per range, they were kept in memory: the water dam break stepped 26% slower).
+/// per range they were kept in memory; docs/throughput.md, "Why the code is shaped so").
 template <std::size_t MaxRanges, class VecT, class Scalar, class Offset, class G>
 SILT_ALWAYS_INLINE void scan_ranges(const VecT& xi, const VecT* x,
                                     const std::array<CandidateRange, MaxRanges>& ranges,

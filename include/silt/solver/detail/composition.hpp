@@ -3,23 +3,37 @@
 /// Sorting `Solver<Dim, Policies...>`'s policies into families and checking each contract.
 #pragma once
 
+#include <algorithm>
 #include <concepts>
+#include <silt/boundary/concept.hpp>
 #include <silt/boundary/dynamic.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/integrated.hpp>
+#include <silt/core/particle_set.hpp>
 #include <silt/core/policy.hpp>
 #include <silt/core/precision.hpp>
+#include <silt/diffusion/concept.hpp>
 #include <silt/diffusion/none.hpp>
+#include <silt/effective_pressure/concept.hpp>
 #include <silt/effective_pressure/total.hpp>
 #include <silt/eos/concept.hpp>
 #include <silt/eos/tait.hpp>
+#include <silt/integrator/concept.hpp>
 #include <silt/integrator/predictor_corrector.hpp>
 #include <silt/kernel/concept.hpp>
 #include <silt/kernel/wendland_c2.hpp>
+#include <silt/phase/concept.hpp>
 #include <silt/phase/single.hpp>
+#include <silt/rheology/concept.hpp>
+#include <silt/transport/concept.hpp>
+#include <silt/transport/none.hpp>
+#include <silt/turbulence/concept.hpp>
 #include <silt/turbulence/none.hpp>
 #include <silt/viscosity/artificial.hpp>
 #include <silt/viscosity/concept.hpp>
+#include <silt/viscous_stage/concept.hpp>
 #include <silt/viscous_stage/explicit.hpp>
+#include <tuple>
 #include <type_traits>
 
 namespace silt::detail {
@@ -43,7 +57,8 @@ template <class F>
 inline constexpr bool known_family_v =
     contains_v<F, family::precision, family::kernel, family::equation_of_state, family::viscosity,
                family::turbulence, family::boundary, family::density_diffusion, family::integrator,
-               family::phases, family::effective_pressure, family::viscous_stage>;
+               family::phases, family::effective_pressure, family::viscous_stage,
+               family::transport>;
 
 template <class F, class... Ps>
 inline constexpr int count_family_v = (0 + ... + (std::is_same_v<family_of_t<Ps>, F> ? 1 : 0));
@@ -60,36 +75,57 @@ struct Pick<F, Default, P, Ps...> {
 template <class F, class Default, class... Ps>
 using pick_t = typename Pick<F, Default, Ps...>::type;
 
-/// A boundary policy states whether its particles enter the SPH sums.
-template <class B>
-concept BoundaryPolicy = std::is_same_v<typename B::family, family::boundary> &&
-    requires(const B& b) {
-  { B::in_sph_sums } -> std::convertible_to<bool>;
-  { B::no_slip } -> std::convertible_to<bool>;
-  { B::extrapolated_pressure } -> std::convertible_to<bool>;
-  b.validate();
+/// After the force pass: each policy's rates(system), where it has one; returns dt lowered to
+/// each policy's time_step_bound(system), where it has one.
+template <class System, class Policies, class Scalar>
+Scalar policy_rates(System& system, const Policies& policies, Scalar dt) {
+  std::apply(
+      [&](const auto&... policy) {
+        (
+            [&] {
+              if constexpr (requires { policy.rates(system); }) policy.rates(system);
+            }(),
+            ...);
+        (
+            [&] {
+              if constexpr (requires { policy.time_step_bound(system); })
+                dt = std::min(dt, static_cast<Scalar>(policy.time_step_bound(system)));
+            }(),
+            ...);
+      },
+      policies);
+  return dt;
+}
+
+/// Whether G is the materials' equation of state, viscosity, or the rheology of that viscosity
+/// (phase::Single binds the solver's policies of those families), so that a constructor
+/// argument of that type sets it.
+template <class G, class Materials>
+inline constexpr bool eos_of_v = requires(Materials& m) {
+  requires std::is_same_v<G, decltype(m.equation_of_state)>;
+};
+template <class G, class Materials>
+inline constexpr bool viscosity_of_v = requires(Materials& m) {
+  requires std::is_same_v<G, decltype(m.viscosity)>;
+};
+template <class G, class Materials>
+inline constexpr bool rheology_of_v = requires(Materials& m) {
+  requires std::is_same_v<G, decltype(m.viscosity.rheology)>;
 };
 
-/// Turbulence and diffusion policies say whether they run at all.
-template <class P, class F>
-concept SwitchablePolicy = std::is_same_v<typename P::family, F> && requires(const P& p) {
-  { P::enabled } -> std::convertible_to<bool>;
-  p.validate();
-};
+/// Passes over the neighbours that the policies' rates() make.
+template <class... Ps>
+inline constexpr int rates_passes_v = (0 + ... + int{rates_neighbour_pass_v<Ps>});
 
-/// A viscous-stage policy says whether the viscous term is solved implicitly.
-template <class S>
-concept ViscousStagePolicy = std::is_same_v<typename S::family, family::viscous_stage> &&
-    requires(const S& s) {
-  { S::implicit } -> std::convertible_to<bool>;
-  s.validate();
+/// field::Start<F> of every integrated field F.
+template <class List>
+struct StartFields;
+template <class... Fs>
+struct StartFields<TypeList<Fs...>> {
+  using type = TypeList<field::Start<typename Fs::field>...>;
 };
-
-template <class I>
-concept IntegratorPolicy = std::is_same_v<typename I::family, family::integrator> &&
-    requires(const I& i) {
-  i.validate();
-};
+template <class List>
+using start_fields_t = typename StartFields<List>::type;
 
 template <int Dim, class... Ps>
 struct Composition {
@@ -111,16 +147,19 @@ struct Composition {
   using density_diffusion = pick_t<family::density_diffusion, diffusion::None, Ps...>;
   using integrator = pick_t<family::integrator, silt::integrator::PredictorCorrector, Ps...>;
   using phases = pick_t<family::phases, silt::phase::Single, Ps...>;
+  /// The materials the solver asks for per-material physics (phase/concept.hpp).
+  using materials = phase::bind_t<phases, equation_of_state, viscosity>;
   using effective_pressure =
       pick_t<family::effective_pressure, silt::effective_pressure::Total, Ps...>;
   using viscous_stage = pick_t<family::viscous_stage, silt::viscous_stage::Explicit, Ps...>;
-  static constexpr bool multiphase = phases::count > 1;
+  using transport = pick_t<family::transport, silt::transport::None, Ps...>;
+  static constexpr bool multiphase = materials::count > 1;
 
   static_assert(!multiphase || (count_family_v<family::equation_of_state, Ps...> == 0 &&
                                 count_family_v<family::viscosity, Ps...> == 0),
                 "silt::Solver: a multi-phase policy carries each phase's equation of state and "
                 "rheology; name no equation_of_state or viscosity policy beside it");
-  static_assert(multiphase || !effective_pressure::enabled,
+  static_assert(!effective_pressure::enabled || SaturatedMaterials<materials>,
                 "silt::Solver: an effective-pressure model needs a water phase "
                 "(silt::phase::WaterSediment); dry granular flow uses the default "
                 "effective_pressure::Total");
@@ -134,39 +173,55 @@ struct Composition {
   static_assert(ViscosityPolicy<viscosity, Dim, scalar_type>,
                 "silt::Solver: the viscosity policy does not satisfy silt::ViscosityPolicy "
                 "(see silt/viscosity/concept.hpp)");
-  static_assert(SwitchablePolicy<turbulence, family::turbulence>,
-                "silt::Solver: the turbulence policy needs `static constexpr bool enabled` and "
-                "validate()");
-  static_assert(BoundaryPolicy<boundary>,
-                "silt::Solver: the boundary policy needs `static constexpr bool in_sph_sums`, "
-                "`static constexpr bool no_slip`, `static constexpr bool extrapolated_pressure` "
-                "and validate()");
-  static_assert(!boundary::extrapolated_pressure || boundary::no_slip,
-                "silt::Solver: a boundary policy with extrapolated_pressure must also be no_slip: "
-                "the wall update that extrapolates the pressure runs only for no-slip walls");
-  static_assert(SwitchablePolicy<density_diffusion, family::density_diffusion>,
-                "silt::Solver: the density-diffusion policy needs `static constexpr bool enabled` "
-                "and validate()");
+  static_assert(TurbulencePolicy<turbulence>,
+                "silt::Solver: the turbulence policy does not satisfy silt::TurbulencePolicy "
+                "(see silt/turbulence/concept.hpp)");
+  static_assert(DiffusionPolicy<density_diffusion, Dim, scalar_type>,
+                "silt::Solver: the density-diffusion policy does not satisfy "
+                "silt::DiffusionPolicy (see silt/diffusion/concept.hpp)");
+  static_assert(EffectivePressurePolicy<effective_pressure>,
+                "silt::Solver: the effective-pressure policy does not satisfy "
+                "silt::EffectivePressurePolicy (see silt/effective_pressure/concept.hpp)");
   static_assert(ViscousStagePolicy<viscous_stage>,
-                "silt::Solver: the viscous-stage policy needs `static constexpr bool implicit` "
-                "and validate()");
-  static_assert(!viscous_stage::implicit || multiphase || linear_viscosity_v<viscosity>,
+                "silt::Solver: the viscous-stage policy does not satisfy "
+                "silt::ViscousStagePolicy (see silt/viscous_stage/concept.hpp)");
+  static_assert(IntegratorPolicy<integrator>,
+                "silt::Solver: the integrator policy does not satisfy silt::IntegratorPolicy "
+                "(see silt/integrator/concept.hpp)");
+  static_assert(TransportPolicy<transport>,
+                "silt::Solver: the transport policy does not satisfy silt::TransportPolicy "
+                "(see silt/transport/concept.hpp)");
+  static_assert(!viscous_stage::implicit || materials::linear_viscous_term,
                 "silt::Solver: an implicit viscous stage needs a viscosity linear in the pair's "
                 "relative velocity: viscosity::Laminar, viscosity::Rheological<R> or a phase "
                 "policy (not Artificial, not StressDivergence)");
-  static_assert(IntegratorPolicy<integrator>,
-                "silt::Solver: the integrator policy needs advance(system) and validate()");
 
-  using core_fields = TypeList<field::Id, field::Position, field::Velocity, field::Density,
-                               field::Pressure, field::PressureTerm, field::Mass,
-                               field::ParticleKind, field::Acceleration, field::DensityRate>;
+  /// Every field the time integrator advances from its rate (core/integrated.hpp).
+  using integrated = unique_concat_t<core_integrated, typename policy_integrated<turbulence>::type,
+                                     typename policy_integrated<boundary>::type,
+                                     typename policy_integrated<density_diffusion>::type,
+                                     typename policy_integrated<materials>::type,
+                                     typename policy_integrated<effective_pressure>::type,
+                                     typename policy_integrated<viscous_stage>::type,
+                                     typename policy_integrated<transport>::type>;
+
+  using core_fields =
+      TypeList<field::Id, field::Position, field::Velocity, field::Density, field::Pressure,
+               field::Mass, field::ParticleKind, field::Acceleration, field::DensityRate>;
   using field_list = unique_concat_t<
-      core_fields, typename policy_fields<equation_of_state>::type,
-      typename policy_fields<viscosity>::type, typename policy_fields<turbulence>::type,
-      typename policy_fields<boundary>::type, typename policy_fields<density_diffusion>::type,
-      typename policy_fields<integrator>::type, typename policy_fields<phases>::type,
-      typename policy_fields<effective_pressure>::type,
-      typename policy_fields<viscous_stage>::type>;
+      core_fields, typename policy_fields<turbulence>::type, typename policy_fields<boundary>::type,
+      typename policy_fields<density_diffusion>::type, typename policy_fields<integrator>::type,
+      typename policy_fields<materials>::type, typename policy_fields<effective_pressure>::type,
+      typename policy_fields<viscous_stage>::type, typename policy_fields<transport>::type,
+      start_fields_t<integrated>>;
+  using particles = ParticleSet<Dim, scalar_type, field_list>;
+
+  static_assert(BoundaryPolicy<boundary, particles>,
+                "silt::Solver: the boundary policy does not satisfy silt::BoundaryPolicy "
+                "(see silt/boundary/concept.hpp)");
+  static_assert(PhasePolicy<materials, Dim, scalar_type, particles>,
+                "silt::Solver: the phase policy does not satisfy silt::PhasePolicy "
+                "(see silt/phase/concept.hpp)");
 };
 
 }  // namespace silt::detail

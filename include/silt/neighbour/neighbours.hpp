@@ -1,0 +1,129 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// The solver's neighbour traversal: every pair once, or every particle's neighbours.
+#pragma once
+
+#include <cstdint>
+#include <silt/core/detail/always_inline.hpp>
+#include <silt/core/fields.hpp>
+#include <silt/core/types.hpp>
+#include <silt/neighbour/cell_list.hpp>
+#include <silt/neighbour/permutation.hpp>
+#include <silt/neighbour/verlet_list.hpp>
+#include <span>
+#include <type_traits>
+#include <vector>
+
+namespace silt::neighbour {
+
+/// The one seam through which the solver's passes find neighbours. A CellList sorts the
+/// particles into cells at every step (sort_particles); where WithList, a VerletList filled from
+/// the cells then serves every pass until a particle has moved more than half its skin, which
+/// changes no result (VerletList). Two traversals:
+/// - for_each_neighbour(i, ...): particle i's neighbours, for passes that gather a sum per
+///   particle (thread-safe: call it from a parallel loop over i);
+/// - for_each_pair(...): every unordered pair once, threaded here in slab colours so that a
+///   pass may add to both particles of a pair (CellList::slab_colour), with each particle's
+///   sums in the same order whatever the thread count.
+template <int Dim, class Scalar, bool WithList>
+class Neighbours {
+ public:
+  using VecT = Vec<Dim, Scalar>;
+  using Grid = CellList<Dim, Scalar>;
+  static constexpr bool with_list = WithList;
+
+  /// `skin`: the list's skin as a fraction of the support radius (unused without a list).
+  Neighbours(const typename Grid::Config& grid, Scalar skin) : cells_(grid), skin_(skin) {}
+
+  /// Sorts the particles into cells by their positions: every field that is not transient is
+  /// reordered, the transient ones resized; then fills the list (where WithList).
+  template <class Particles>
+  void sort_particles(Particles& particles) {
+    const auto& x = particles.template get<silt::field::Position>();
+    cells_.build(std::span<const VecT>(x.data(), x.size()), order_);
+    particles.for_each_field([&](auto tag, auto& column) {
+      if constexpr (!decltype(tag)::transient)
+        apply_permutation(column, std::span<const Index>(order_), buffer_);
+      else
+        column.resize(order_.size());
+    });
+    fill(std::span<const VecT>(x.data(), x.size()));
+  }
+
+  /// Refills the list if a particle has moved more than half its skin since it was filled:
+  /// afterwards every traversal sees exactly the neighbours a scan of the cells would give.
+  void refresh(std::span<const VecT> positions) {
+    if constexpr (WithList) {
+      if (!list_.valid(positions)) fill(positions);
+    }
+  }
+
+  /// Calls f(j, r_ij, r_sq) for each neighbour j of particle i (see CellList::for_each_neighbour).
+  template <class F>
+  SILT_ALWAYS_INLINE void for_each_neighbour(Index i, std::span<const VecT> positions,
+                                             F&& f) const {
+    if constexpr (WithList)
+      list_.for_each_neighbour(i, positions, f);
+    else
+      cells_.for_each_neighbour(i, positions, f);
+  }
+
+  /// Calls visit(local, i, later) for every particle i, where later(f) calls f(j, r_ij, r_sq)
+  /// for i's neighbours j > i: over all i, each pair once. `local` is the calling thread's Local
+  /// (value-initialised); the threads' Locals are merged with combine(a, b) and returned.
+  template <class Local, class Visit, class Combine>
+  Local for_each_pair(std::span<const VecT> positions, Visit&& visit, Combine&& combine) const {
+    Local total{};
+    const auto slabs = static_cast<std::int64_t>(cells_.slab_count());
+#pragma omp parallel
+    {
+      Local local{};
+      for (int colour = 0; colour < Grid::slab_colours; ++colour) {
+#pragma omp for schedule(dynamic, 1)
+        for (std::int64_t s = 0; s < slabs; ++s) {
+          if (cells_.slab_colour(static_cast<Index>(s)) != colour) continue;
+          const Index last = cells_.slab_begin(static_cast<Index>(s + 1));
+          for (Index i = cells_.slab_begin(static_cast<Index>(s)); i < last; ++i)
+            visit(local, i, [&](auto&& f) SILT_ALWAYS_INLINE_LAMBDA {
+              cells_.for_each_later_neighbour(i, positions, f);
+            });
+        }
+      }
+#pragma omp critical(silt_neighbours_for_each_pair)
+      total = combine(total, local);
+    }
+    return total;
+  }
+
+  /// x mapped into the domain on periodic axes.
+  [[nodiscard]] VecT wrap(const VecT& x) const { return cells_.wrap(x); }
+  /// The cell grid.
+  [[nodiscard]] const Grid& cells() const { return cells_; }
+  /// Bytes held by the grid, the list (where WithList) and the sort's buffers.
+  [[nodiscard]] std::size_t memory_bytes() const {
+    std::size_t bytes = cells_.memory_bytes() + order_.capacity() * sizeof(Index);
+    if constexpr (WithList) bytes += list_.memory_bytes();
+    return bytes;
+  }
+  /// Bytes held by the neighbour list (0 without one).
+  [[nodiscard]] std::size_t list_bytes() const {
+    if constexpr (WithList)
+      return list_.memory_bytes();
+    else
+      return 0;
+  }
+
+ private:
+  void fill(std::span<const VecT> positions) {
+    if constexpr (WithList) list_.fill(cells_, positions, skin_ * cells_.support_radius());
+  }
+
+  struct NoList {};
+  Grid cells_;
+  Scalar skin_;
+  [[no_unique_address]] std::conditional_t<WithList, VerletList<Dim, Scalar>, NoList> list_;
+  std::vector<Index> order_;
+  PermutationBuffer buffer_;
+};
+
+}  // namespace silt::neighbour
