@@ -29,6 +29,11 @@ if(SILT_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:01_compose_a_solver> -DMODE=smoke
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_01 "-DARGS=--dx;0.05;--t-end;0.02"
       "-DFILES=default/summary.json;custom/frames.pvd" -P ${check})
+  add_test(NAME example.02_write_a_policy.smoke
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:02_write_a_policy> -DMODE=smoke
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_02 "-DARGS=--dx;0.05;--t-end;0.05;--frames-every;0.025"
+      "-DKEYS=${silt_summary_keys};dye_mass_start;dye_mass_end;state_hash"
+      "-DFILES=summary.json;frames.pvd;frames/frame_000000.vtu" -P ${check})
   foreach(bad "--dx;abc" "--dx;-1" "--t-end;0" "--threads;0" "--frames-every;-1" "--bogus"
           "--column-width;0" "--dx" "--checkpoint-every;-1" "--restart;/nonexistent/file.silt")
     string(REPLACE ";" "_" name "${bad}")
