@@ -1,18 +1,35 @@
 // SPDX-License-Identifier: MIT
-// JsonObject output (order, escaping, numbers) and the top-level readers json_number/json_string.
+// JsonObject output: member order, string escaping, numbers that read back exactly.
 #include "silt/io/json.hpp"
 
 #include <catch2/catch.hpp>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <limits>
-#include <optional>
 #include <string>
+#include <system_error>
 #include <vector>
 
-using silt::io::json_number;
-using silt::io::json_string;
 using silt::io::JsonObject;
+
+namespace {
+
+/// The number written after `"key": ` in a dump() (one member a line), read with from_chars.
+double number_after(const std::string& text, const std::string& key) {
+  const std::string marker = "\"" + key + "\": ";
+  const std::size_t at = text.find(marker);
+  REQUIRE(at != std::string::npos);
+  const char* begin = text.data() + at + marker.size();
+  const char* end = text.data() + text.find_first_of(",\n", at + marker.size());
+  double value = 0;
+  const auto result = std::from_chars(begin, end, value);
+  REQUIRE(result.ec == std::errc{});
+  REQUIRE(result.ptr == end);
+  return value;
+}
+
+}  // namespace
 
 TEST_CASE("JsonObject dumps members in insertion order, pretty-printed") {
   JsonObject inner;
@@ -38,7 +55,7 @@ TEST_CASE("JsonObject dumps members in insertion order, pretty-printed") {
   CHECK(JsonObject{}.dump() == "{}\n");
 }
 
-TEST_CASE("JsonObject escapes strings and json_string reads them back") {
+TEST_CASE("JsonObject escapes strings") {
   const std::string nasty =
       std::string("quote\" backslash\\ slash/ nl\n tab\t cr\r ") + '\x01' + " \x1f utf8 \xc3\xa9";
   JsonObject json;
@@ -46,14 +63,13 @@ TEST_CASE("JsonObject escapes strings and json_string reads them back") {
   const std::string text = json.dump();
   CHECK(text.find(R"("quote\" backslash\\ slash/ nl\n tab\t cr\r \u0001 \u001f utf8 )") !=
         std::string::npos);
+  CHECK(text.find("\xc3\xa9\"") != std::string::npos);             // UTF-8 passes through unchanged
   CHECK(text.find_first_of("\t\r\x01\x1f") == std::string::npos);  // no raw control characters
-  CHECK(json_string(text, "s") == nasty);
-  CHECK(json_string(text, "key \"quoted\"") == "v");
-  CHECK(json_string(text, "c") == "literal");
-  CHECK(json_string(R"({"u": "\u00e9\ud83d\ude00"})", "u") == "\xc3\xa9\xf0\x9f\x98\x80");
+  CHECK(text.find(R"("key \"quoted\"": "v")") != std::string::npos);
+  CHECK(text.find(R"("c": "literal")") != std::string::npos);
 }
 
-TEST_CASE("numbers round-trip exactly through dump and json_number") {
+TEST_CASE("numbers round-trip exactly through dump") {
   // Exact equality is the point here: the text must read back to the very same double.
   const std::vector<double> values = {0.1,
                                       1.0 / 3.0,
@@ -68,9 +84,7 @@ TEST_CASE("numbers round-trip exactly through dump and json_number") {
   for (std::size_t i = 0; i < values.size(); ++i) json.set("v" + std::to_string(i), values[i]);
   const std::string text = json.dump();
   for (std::size_t i = 0; i < values.size(); ++i) {
-    const std::optional<double> read = json_number(text, "v" + std::to_string(i));
-    REQUIRE(read.has_value());
-    CHECK(*read == values[i]);
+    CHECK(number_after(text, "v" + std::to_string(i)) == values[i]);
   }
   JsonObject small;
   small.set("f", 0.1F).set("d", 0.25);
@@ -85,9 +99,9 @@ TEST_CASE("integers are written exactly") {
   const std::string text = json.dump();
   CHECK(text.find("\"max\": 9223372036854775807") != std::string::npos);
   CHECK(text.find("\"umax\": 18446744073709551615") != std::string::npos);
-  CHECK(json_number(text, "i") == -42.0);
-  CHECK(json_number(text, "l") == 1234567890123.0);
-  CHECK(json_number(text, "z") == 7.0);
+  CHECK(text.find("\"i\": -42,") != std::string::npos);
+  CHECK(text.find("\"l\": 1234567890123,") != std::string::npos);
+  CHECK(text.find("\"z\": 7,") != std::string::npos);
 }
 
 TEST_CASE("NaN and infinities are written as null") {
@@ -98,24 +112,4 @@ TEST_CASE("NaN and infinities are written as null") {
   CHECK(text.find("\"nan\": null") != std::string::npos);
   CHECK(text.find("\"inf\": null") != std::string::npos);
   CHECK(text.find("[1, null]") != std::string::npos);
-  CHECK_FALSE(json_number(text, "nan").has_value());
-}
-
-TEST_CASE("json_number and json_string read top-level keys only") {
-  const std::string text = R"({
-    "nested": {"depth": 1, "name": "inner", "list": [1, {"depth": 2}]},
-    "s": "a,b}\"c",
-    "depth": 3.5e-2,
-    "flag": true,
-    "name": "outer"
-  })";
-  CHECK(json_number(text, "depth") == 3.5e-2);
-  CHECK(json_string(text, "name") == "outer");
-  CHECK(json_string(text, "s") == "a,b}\"c");
-  CHECK_FALSE(json_number(text, "missing").has_value());
-  CHECK_FALSE(json_number(text, "name").has_value());  // a string, not a number
-  CHECK_FALSE(json_string(text, "depth").has_value());
-  CHECK_FALSE(json_number(text, "flag").has_value());
-  CHECK_FALSE(json_number("not json", "depth").has_value());
-  CHECK_FALSE(json_number("{}", "depth").has_value());
 }
