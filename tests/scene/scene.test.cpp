@@ -258,3 +258,52 @@ TEST_CASE("Scene validation errors name the parameter", "[scene][validate]") {
   // Nothing was added by the failed calls.
   CHECK(scene.particles().empty());
 }
+
+TEST_CASE("A spacing too fine for the machine is refused before anything is allocated",
+          "[scene][validate]") {
+  // 1 m x 2 m at 1e-9 m is 2e18 particles: without the count-first check this test would fill
+  // the memory instead of failing.
+  silt::Scene<2> scene(1e-9);
+  REQUIRE(scene.max_particles() == silt::Scene<2>::default_max_particles());
+  const std::string block = invalid_argument_message([&] {
+    scene.add_fluid_block({Point<2>::Zero(), Point<2>(1.0, 2.0)});
+  });
+  CHECK_THAT(block, Catch::Contains("add_fluid_block") && Catch::Contains("1e-09 m") &&
+                        Catch::Contains("2e+18 particles") && Catch::Contains("GB"));
+  const std::string tank = invalid_argument_message([&] {
+    scene.add_tank({Point<2>::Zero(), Point<2>(4.0, 3.0)}, 4);
+  });
+  CHECK_THAT(tank, Catch::Contains("add_tank") && Catch::Contains("particles"));
+  silt::Scene<3> cube(1e-6);
+  CHECK_THAT(invalid_argument_message([&] {
+               cube.add_boundary_block({Point<3>::Zero(), Point<3>(1.0, 1.0, 1.0)});
+             }),
+             Catch::Contains("1e+18 particles"));
+  CHECK(scene.particles().capacity() == 0);
+  CHECK(cube.particles().capacity() == 0);
+}
+
+TEST_CASE("set_max_particles caps a scene at an exact count", "[scene][validate]") {
+  // A tank around 1 m x 1 m at dx = 0.05 with 4 layers: 28 x 24 outer lattice points less the
+  // 20 x 20 of the inner box = 272 particles.
+  const silt::Box<2, double> inner{Point<2>::Zero(), Point<2>(1.0, 1.0)};
+  silt::Scene<2> exact(0.05, 272);
+  CHECK(exact.add_tank(inner, 4) == 272);
+  CHECK_THAT(invalid_argument_message([&] {
+               exact.add_fluid_block({Point<2>::Zero(), Point<2>(0.05, 0.05)});
+             }),
+             Catch::Contains("273 particles") && Catch::Contains("the limit is 272 particles"));
+  CHECK(exact.particles().size() == 272);  // the refused block added nothing
+  silt::Scene<2> short_of_one(0.05);
+  short_of_one.set_max_particles(271);
+  CHECK(short_of_one.max_particles() == 271);
+  CHECK_THROWS_AS(short_of_one.add_tank(inner, 4), std::invalid_argument);
+  CHECK(short_of_one.particles().empty());
+  // A wall of 2 layers of 11 points.
+  silt::Scene<2> walls(0.01, 21);
+  const std::array<Point<2>, 1> edge{Point<2>(0.1, 0.0)};
+  CHECK_THROWS_AS(walls.add_wall(Point<2>::Zero(), edge, Point<2>(0, 1), 0.01, 2),
+                  std::invalid_argument);
+  walls.set_max_particles(22);
+  CHECK(walls.add_wall(Point<2>::Zero(), edge, Point<2>(0, 1), 0.01, 2) == 22);
+}

@@ -3,14 +3,20 @@
 /// Scene building: fluid blocks on a lattice, walls, tanks and gates of boundary particles.
 #pragma once
 
+#include <unistd.h>
+
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <silt/core/fields.hpp>
 #include <silt/core/types.hpp>
 #include <silt/core/validate.hpp>
+#include <silt/io/number_text.hpp>
 #include <stdexcept>
+#include <string>
+#include <string_view>
 #include <vector>
 
 namespace silt {
@@ -27,13 +33,54 @@ struct SceneParticle {
 
 /// A list of particles at spacing dx. Fluid fills boxes on a lattice whose points sit dx/2
 /// inside the box faces; walls are lines (2D) or planes (3D) of boundary particles.
+///
+/// Every add_* counts the particles it would add before allocating any, and throws
+/// std::invalid_argument (naming the count and the memory it needs) when the scene would then
+/// hold more than max_particles(): by default what the machine's physical memory holds at
+/// reckoned_bytes_per_particle each, so that a spacing far too fine is refused at once instead
+/// of filling the memory.
 template <int Dim>
 requires SupportedDim<Dim>
 class Scene {
  public:
   using Point = Vec<Dim, double>;
 
-  explicit Scene(double spacing) : spacing_(spacing) { require_positive("spacing", spacing); }
+  /// Memory reckoned per particle when a scene is checked against the machine: the scene's own
+  /// record plus what a solver holds per particle (fields, neighbour grid and list; the
+  /// examples' summary.json shows bytes_per_particle of 300-900 in 2D).
+  static constexpr std::size_t reckoned_bytes_per_particle = 1024;
+
+  /// A scene at the given particle spacing (> 0) that accepts at most max_particles.
+  explicit Scene(double spacing, std::size_t max_particles = default_max_particles())
+      : spacing_(spacing), max_particles_(max_particles) {
+    require_positive("spacing", spacing);
+  }
+
+  /// The machine's physical memory in bytes (sysconf), 0 where it cannot be read.
+  [[nodiscard]] static std::size_t physical_memory_bytes() {
+#if defined(_SC_PHYS_PAGES) && defined(_SC_PAGESIZE)
+    const long pages = ::sysconf(_SC_PHYS_PAGES);
+    const long page_size = ::sysconf(_SC_PAGESIZE);
+    if (pages > 0 && page_size > 0) {
+      const double bytes = static_cast<double>(pages) * static_cast<double>(page_size);
+      return bytes < 1.8e19 ? static_cast<std::size_t>(bytes)
+                            : std::numeric_limits<std::size_t>::max();
+    }
+#endif
+    return 0;
+  }
+  /// The default cap: physical_memory_bytes() / reckoned_bytes_per_particle (no cap where the
+  /// memory cannot be read).
+  [[nodiscard]] static std::size_t default_max_particles() {
+    const std::size_t memory = physical_memory_bytes();
+    return memory > 0 ? memory / reckoned_bytes_per_particle
+                      : std::numeric_limits<std::size_t>::max();
+  }
+  /// The most particles this scene accepts.
+  [[nodiscard]] std::size_t max_particles() const { return max_particles_; }
+  /// Sets the most particles this scene accepts (e.g. above the default on a machine whose
+  /// solver needs less than reckoned_bytes_per_particle, or below it to share the machine).
+  void set_max_particles(std::size_t max_particles) { max_particles_ = max_particles; }
 
   [[nodiscard]] double spacing() const { return spacing_; }
   [[nodiscard]] const std::vector<SceneParticle<Dim>>& particles() const { return particles_; }
@@ -45,7 +92,9 @@ class Scene {
 
   /// Fills `box` with fluid particles at lower + (k + 1/2) dx; returns how many were added.
   std::size_t add_fluid_block(const Box<Dim, double>& box, const Point& velocity = Point::Zero()) {
-    return add_lattice(box, field::Kind::fluid, velocity, [](const Point&) { return true; });
+    return add_lattice(
+        box, field::Kind::fluid, velocity, [](const Point&) { return true; }, 0, -1,
+        "add_fluid_block");
   }
 
   /// Fills `box` with fluid particles of material `phase` (for phase::WaterSediment:
@@ -53,14 +102,17 @@ class Scene {
   std::size_t add_fluid_block(const Box<Dim, double>& box, std::uint8_t phase,
                               const Point& velocity = Point::Zero()) {
     return add_lattice(
-        box, field::Kind::fluid, velocity, [](const Point&) { return true; }, phase);
+        box, field::Kind::fluid, velocity, [](const Point&) { return true; }, phase, -1,
+        "add_fluid_block");
   }
 
   /// Fills `box` with boundary particles on the same lattice (walls of dynamic particles that
   /// move with `velocity`); returns how many were added.
   std::size_t add_boundary_block(const Box<Dim, double>& box,
                                  const Point& velocity = Point::Zero()) {
-    return add_lattice(box, field::Kind::boundary, velocity, [](const Point&) { return true; });
+    return add_lattice(
+        box, field::Kind::boundary, velocity, [](const Point&) { return true; }, 0, -1,
+        "add_boundary_block");
   }
 
   /// Boundary particles on the lattice of add_fluid_block filling `layers` layers around `inner`
@@ -72,8 +124,11 @@ class Scene {
     Box<Dim, double> outer = inner;
     outer.lower.array() -= layers * spacing_;
     outer.upper.head(Dim - 1).array() += layers * spacing_;
-    return add_lattice(outer, field::Kind::boundary, Point::Zero(),
-                       [&](const Point& x) { return !inner.contains(x); });
+    // The shell: the outer lattice less the inner box's, which fills the top rows of it.
+    const double shell = lattice_points(outer) - lattice_points(inner);
+    return add_lattice(
+        outer, field::Kind::boundary, Point::Zero(),
+        [&](const Point& x) { return !inner.contains(x); }, 0, std::max(shell, 0.0), "add_tank");
   }
 
   /// A wall of boundary particles: `layers` copies, dx apart and stepping against `normal`, of a
@@ -86,6 +141,9 @@ class Scene {
     if (layers < 1) throw_invalid("layers", layers, "[1, 100]");
     if (!(normal.norm() > 0)) throw std::invalid_argument("normal must be a non-zero vector");
     const Point unit_normal = normal.normalized();
+    double points = layers;
+    for (int k = 0; k < Dim - 1; ++k) points *= std::round(edges[k].norm() / wall_spacing) + 1;
+    reserve_for("add_wall", points);
     std::array<int, Dim - 1> counts{};
     for (int k = 0; k < Dim - 1; ++k)
       counts[k] = static_cast<int>(std::lround(edges[k].norm() / wall_spacing));
@@ -121,15 +179,47 @@ class Scene {
     return count > 0 ? Point(edge * (static_cast<double>(k) / count)) : Point(Point::Zero());
   }
 
-  template <class Keep>
-  std::size_t add_lattice(const Box<Dim, double>& box, field::Kind kind, const Point& velocity,
-                          Keep keep, std::uint8_t phase = 0) {
-    std::array<long, Dim> n{};
+  /// Lattice points (spacing_ apart) that fill box, as a double so that any spacing fits.
+  [[nodiscard]] double lattice_points(const Box<Dim, double>& box) const {
+    double points = 1;
     for (int d = 0; d < Dim; ++d) {
       if (!(box.upper[d] >= box.lower[d])) throw std::invalid_argument("box upper < lower");
-      n[d] = std::lround((box.upper[d] - box.lower[d]) / spacing_);
-      if (n[d] == 0) return 0;
+      points *= std::round((box.upper[d] - box.lower[d]) / spacing_);
     }
+    return points;
+  }
+
+  /// Throws std::invalid_argument if `added` more particles would take the scene past
+  /// max_particles(); otherwise reserves room for them. `what` names the call in the message.
+  void reserve_for(std::string_view what, double added) {
+    const double total = static_cast<double>(particles_.size()) + added;
+    if (total > static_cast<double>(max_particles_)) {
+      const auto num = [](double value) { return io::number_text(value, 3); };
+      const auto count = [](double value) { return io::count_text(value); };
+      const double gigabytes = 1e-9 * static_cast<double>(reckoned_bytes_per_particle);
+      const std::size_t memory = physical_memory_bytes();
+      throw std::invalid_argument(
+          "Scene: " + std::string(what) + " at spacing " + io::number_text(spacing_) +
+          " m would bring the scene to " + count(total) + " particles, about " +
+          num(total * gigabytes) + " GB at " + std::to_string(reckoned_bytes_per_particle) +
+          " bytes per particle; the limit is " + count(static_cast<double>(max_particles_)) +
+          " particles" +
+          (memory > 0 && max_particles_ == default_max_particles()
+               ? " (" + num(1e-9 * static_cast<double>(memory)) + " GB of physical memory)"
+               : std::string()) +
+          ": use a larger spacing (Scene::set_max_particles sets the limit)");
+    }
+    particles_.reserve(static_cast<std::size_t>(total));
+  }
+
+  template <class Keep>
+  std::size_t add_lattice(const Box<Dim, double>& box, field::Kind kind, const Point& velocity,
+                          Keep keep, std::uint8_t phase, double expected, std::string_view what) {
+    const double points = lattice_points(box);
+    if (points == 0) return 0;
+    reserve_for(what, expected >= 0 ? expected : points);
+    std::array<long, Dim> n{};
+    for (int d = 0; d < Dim; ++d) n[d] = std::lround((box.upper[d] - box.lower[d]) / spacing_);
     std::size_t added = 0;
     std::array<long, Dim> k{};
     while (true) {
@@ -147,6 +237,7 @@ class Scene {
   }
 
   double spacing_;
+  std::size_t max_particles_;
   std::vector<SceneParticle<Dim>> particles_;
 };
 
