@@ -36,6 +36,7 @@
 #include <silt/solver/solver.hpp>
 #include <silt/turbulence/none.hpp>
 #include <silt/turbulence/sps.hpp>
+#include <silt/version.hpp>
 #include <silt/viscosity/artificial.hpp>
 #include <silt/viscosity/laminar.hpp>
 #include <silt/viscosity/rheological.hpp>

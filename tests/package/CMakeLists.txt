@@ -22,3 +22,7 @@ foreach(mode IN ITEMS find_package add_subdirectory)
   # Each runs a full CMake configure and a one-file build.
   set_tests_properties(package.${mode} PROPERTIES LABELS package TIMEOUT 300)
 endforeach()
+
+# The version macros must match the project version (tests/package/version.test.cpp).
+target_compile_definitions(silt_test_package_version PRIVATE
+  SILT_PROJECT_VERSION="${PROJECT_VERSION}")
