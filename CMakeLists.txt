@@ -10,6 +10,9 @@ option(SILT_BUILD_TESTS "Build the test suite (top-level builds only)" ${PROJECT
 option(SILT_BUILD_EXAMPLES "Build the example programs (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
 option(SILT_BUILD_BENCHMARKS "Build the Google Benchmark programs (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
 option(SILT_WARNINGS_AS_ERRORS "Treat warnings in silt's own tests, examples and benchmarks as errors" OFF)
+# As Eigen's EIGEN_BUILD_CMAKE_PACKAGE: a project that vendors silt (add_subdirectory) installs
+# nothing of it unless it asks.
+option(SILT_INSTALL "Generate silt's install rules (headers, package config)" ${PROJECT_IS_TOP_LEVEL})
 set(SILT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder holding the measured data sets (koshizuka_oka1996/, rondon2011/)")
 
@@ -33,18 +36,21 @@ if(SILT_USE_OPENMP)
 endif()
 
 # Install: headers, exported target, package config (find_package(silt CONFIG)).
-install(DIRECTORY include/silt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS silt EXPORT siltTargets)
-install(EXPORT siltTargets NAMESPACE silt:: DESTINATION ${CMAKE_INSTALL_DATADIR}/silt/cmake)
-configure_package_config_file(cmake/siltConfig.cmake.in
-  ${CMAKE_CURRENT_BINARY_DIR}/siltConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/silt/cmake)
-# Header-only: the package fits any architecture.
-write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/siltConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
-install(FILES ${CMAKE_CURRENT_BINARY_DIR}/siltConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/siltConfigVersion.cmake
-  DESTINATION ${CMAKE_INSTALL_DATADIR}/silt/cmake)
-install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/silt)
+if(SILT_INSTALL)
+  install(DIRECTORY include/silt DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS silt EXPORT siltTargets)
+  install(EXPORT siltTargets NAMESPACE silt:: DESTINATION ${CMAKE_INSTALL_DATADIR}/silt/cmake)
+  configure_package_config_file(cmake/siltConfig.cmake.in
+    ${CMAKE_CURRENT_BINARY_DIR}/siltConfig.cmake
+    INSTALL_DESTINATION ${CMAKE_INSTALL_DATADIR}/silt/cmake)
+  # Header-only: the package fits any architecture.
+  write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/siltConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/siltConfig.cmake
+    ${CMAKE_CURRENT_BINARY_DIR}/siltConfigVersion.cmake
+    DESTINATION ${CMAKE_INSTALL_DATADIR}/silt/cmake)
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/silt)
+endif()
 
 # silt's own programs (never the library's users) get warnings on.
 function(silt_project_options target)

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 # Packaging checks: a downstream project that uses silt installed (find_package) and vendored
-# (add_subdirectory) configures, builds and runs. See run_consumer.cmake for the steps.
+# (add_subdirectory) configures, builds and runs the README's example; the vendored one installs
+# nothing of silt. See run_consumer.cmake for the steps.
 foreach(mode IN ITEMS find_package add_subdirectory)
   if(mode STREQUAL "find_package")
     set(consumer consumer)
@@ -18,8 +19,10 @@ foreach(mode IN ITEMS find_package add_subdirectory)
       -DGENERATOR=${CMAKE_GENERATOR}
       -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
       -DCONFIG=$<CONFIG>
+      -DAPP_ARGS=0.01
       -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
-  # Each runs a full CMake configure and a one-file build.
+  # Each runs a full CMake configure and builds the README's example (a solver: about a minute),
+  # which steps the README's dam break to t = 0.01 s.
   set_tests_properties(package.${mode} PROPERTIES LABELS package TIMEOUT 300)
 endforeach()
 

@@ -3,10 +3,14 @@
 # tests/package/CMakeLists.txt):
 #   cmake -DMODE=find_package|add_subdirectory -DSILT_SOURCE=<src> -DSILT_BUILD=<build>
 #         -DCONSUMER=<consumer project> -DWORK_DIR=<scratch folder> -DCXX_COMPILER=<c++>
-#         -DGENERATOR=<generator> [-DMAKE_PROGRAM=<make>] [-DCONFIG=<config>] -P run_consumer.cmake
+#         -DGENERATOR=<generator> [-DMAKE_PROGRAM=<make>] [-DCONFIG=<config>]
+#         [-DAPP_ARGS=<;-list>] -P run_consumer.cmake
 # find_package:     installs silt from <build> into <WORK_DIR>/prefix, then builds the consumer
 #                   against that prefix only (CMAKE_PREFIX_PATH).
-# add_subdirectory: builds the consumer with -DSILT_SOURCE=<src>.
+# add_subdirectory: builds the consumer with -DSILT_SOURCE=<src>, then installs the consumer
+#                   into <WORK_DIR>/prefix and requires that nothing was installed (a vendored
+#                   silt has no install rules: SILT_INSTALL is off).
+# Either way the consumer's program then runs with APP_ARGS.
 # Any failing step stops the test and prints the step's command and its whole output.
 cmake_minimum_required(VERSION 3.21)
 
@@ -76,5 +80,15 @@ set(app "${consumer_build}/app")
 if(NOT EXISTS "${app}" AND NOT "${CONFIG}" STREQUAL "")
   set(app "${consumer_build}/${CONFIG}/app")  # multi-config generators
 endif()
-run_step("run app" "${app}")
+run_step("run app" "${app}" ${APP_ARGS})
+
+if(MODE STREQUAL "add_subdirectory")
+  run_step("install consumer" "${CMAKE_COMMAND}" --install "${consumer_build}" --prefix "${prefix}"
+           ${config_args})
+  file(GLOB_RECURSE installed LIST_DIRECTORIES false "${prefix}/*")
+  if(installed)
+    list(JOIN installed "\n  " installed)
+    message(FATAL_ERROR "[${MODE}] installing a project that vendors silt installed:\n  ${installed}")
+  endif()
+endif()
 message(STATUS "[${MODE}] ok")

@@ -10,3 +10,5 @@ endif()
 
 add_executable(app main.cpp)
 target_link_libraries(app PRIVATE silt::silt)
+# main.cpp checks that the installed headers are the version the package config announces.
+target_compile_definitions(app PRIVATE SILT_EXPECTED_VERSION="${silt_VERSION}")
