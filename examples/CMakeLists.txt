@@ -12,8 +12,8 @@ endforeach()
 
 # Command-line behaviour of the examples (run with the tests).
 if(SILT_BUILD_TESTS)
-  set(silt_summary_keys case particles steps dx threads simulated_seconds wall_seconds
-      particle_steps_per_second)
+  set(silt_summary_keys case silt_version particles steps steps_this_run dx threads
+      simulated_seconds wall_seconds particle_steps_per_second)
   set(check ${PROJECT_SOURCE_DIR}/tests/examples/check_example.cmake)
   add_test(NAME example.water_dam_break.smoke
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=smoke
@@ -35,6 +35,49 @@ if(SILT_BUILD_TESTS)
     add_test(NAME "example.water_dam_break.rejects${name}"
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=bad_flag
         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected "-DARGS=${bad}" -P ${check})
+  endforeach()
+  # Rejections whose one line must say more: name|regex of the message|arguments, |-separated.
+  set(silt_message_cases
+    "water_dam_break|repeated_flag|--dx: given twice, '0.04' then '0.05'|--dx|0.04|--dx|0.05"
+    "water_dam_break|dx_too_coarse|dx = 3 m is invalid: at most L / 4 = 0.25 m|--dx|3"
+    # An impossible spacing is refused before anything is allocated (TIMEOUT below).
+    "water_dam_break|impossible_dx|spacing 1e-09 m would bring the scene to 2e\\+18 particles, about .* GB|--dx|1e-9"
+    "movable_bed_dam_break|dx_not_a_divisor|^movable_bed_dam_break: dx = 0.04 m is invalid: must divide 0.05 m|--dx|0.04"
+    "movable_bed_dam_break|dx_not_a_divisor_of_the_depth|dx = 0.02 m is invalid: must divide 0.05 m|--dx|0.02"
+    "movable_bed_dam_break|dx_printed_readably|dx = 0.03 m is invalid: must divide 0.05 m|--dx|0.03"
+    "movable_bed_dam_break|dx_above_the_divisor|dx = 0.06 m is invalid: must divide 0.05 m|--dx|0.06"
+    "granular_collapse|dx_too_coarse|dx = 0.03 m is invalid: at most min\\(l0, h0\\) / 4 = 0.00795 m|--dx|0.03"
+    "submerged_collapse|dx_too_coarse|dx = 0.03 m is invalid: at most min\\(l0, h0\\) / 4 = 0.012 m|--dx|0.03")
+  foreach(case IN LISTS silt_message_cases)
+    string(REPLACE "|" ";" case "${case}")
+    list(GET case 0 example)
+    list(GET case 1 name)
+    list(GET case 2 expect)
+    list(SUBLIST case 3 -1 args)
+    add_test(NAME "example.${example}.rejects_${name}"
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${example}> -DMODE=bad_flag
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_${example}_${name} "-DARGS=${args}"
+        "-DEXPECT=${expect}" -P ${check})
+    set_tests_properties("example.${example}.rejects_${name}" PROPERTIES TIMEOUT 20)
+  endforeach()
+  # --help states each example's dx rule; --version names silt's version and exits 0.
+  set(check_command ${PROJECT_SOURCE_DIR}/tests/examples/check_command.cmake)
+  foreach(case "water_dam_break|at most L / 4 = 0.25 m" "movable_bed_dam_break|must divide 0.05 m"
+          "granular_collapse|at most min\\(l0, h0\\) / 4"
+          "submerged_collapse|at most min\\(l0, h0\\) / 4")
+    string(REPLACE "|" ";" case "${case}")
+    list(GET case 0 example)
+    list(GET case 1 expect)
+    add_test(NAME example.${example}.help_states_the_dx_rule
+      COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${example}>;--help" -DCODE=0
+        "-DEXPECT=--dx <m> +initial particle spacing \\[m\\] \\(> 0\\); ${expect}"
+        -P ${check_command})
+  endforeach()
+  foreach(example water_dam_break movable_bed_dam_break granular_collapse submerged_collapse
+          score_profiles 01_compose_a_solver)
+    add_test(NAME example.${example}.version
+      COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${example}>;--version" -DCODE=0
+        "-DEXPECT=^${example} \\(silt ${PROJECT_VERSION}\\)$" -P ${check_command})
   endforeach()
   # granular_collapse: outputs at a coarse resolution, and command-line rejections.
   add_test(NAME example.granular_collapse.smoke
@@ -114,7 +157,12 @@ if(SILT_BUILD_TESTS)
     "rejects_missing_time|2|no profile at t|--time|0.3|--column|bed|--reference-profiles|${mb_profiles}"
     "rejects_bad_column|2|not one of bed|--time|0|--column|top|--reference-profiles|${mb_profiles}"
     "rejects_malformed_measured|2|expected two numbers|--time|0|--column|bed|--measured|${check_score}"
-    "rejects_missing_file|2|cannot read|--time|0|--column|bed|--measured|/nonexistent/file.txt")
+    "rejects_missing_file|2|cannot read|--time|0|--column|bed|--measured|/nonexistent/file.txt"
+    "reads_flag_equals_value|0|^0$|--time=0.04|--column=bed|--reference-profiles=${mb_profiles}"
+    "rejects_negative_time|2|--time: -1 is out of range \\(must be >= 0\\)|--time|-1|--column|bed|--reference-profiles|${mb_profiles}"
+    "rejects_repeated_flag|2|--column: given twice|--time|0|--column|bed|--column|bed|--reference-profiles|${mb_profiles}"
+    "rejects_missing_required|2|--time is required|--column|bed|--reference-profiles|${mb_profiles}"
+    "rejects_both_references|2|exactly one of --measured and --reference-profiles|--time|0|--column|bed|--measured|${CMAKE_CURRENT_BINARY_DIR}/measured_flat_bed.txt|--reference-profiles|${mb_profiles}")
   foreach(case IN LISTS score_cases)
     string(REPLACE "|" ";" case "${case}")
     list(GET case 0 name)

@@ -60,6 +60,7 @@ void run_and_report(const char* name, Solver solver, silt::app::RunOptions optio
       name, solver.size(), Solver::field_bytes_per_particle(),
       Solver::template has_field<silt::field::SpsStress> ? "yes" : "no",
       report.particle_steps_per_second);
+  silt::app::print_outputs(options, report, {});
 }
 
 }  // namespace
@@ -74,7 +75,7 @@ int main(int argc, char** argv) {
     silt::app::CommandLine cli("01_compose_a_solver", "Compose two solvers and compare them.",
                                defaults);
     if (!cli.parse(argc, argv)) {
-      std::cout << cli.usage();
+      std::cout << cli.exit_text();
       return 0;
     }
     const auto options = cli.run();

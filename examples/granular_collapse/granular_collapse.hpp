@@ -18,6 +18,9 @@
 #include <silt/silt.hpp>
 #include <silt/viscosity/rheological.hpp>
 #include <stdexcept>
+#include <string>
+
+#include "../common/spacing.hpp"
 
 namespace silt::examples {
 
@@ -130,6 +133,11 @@ struct GranularCollapse {
     return mu_i;
   }
 
+  /// The rule for dx: at least 4 particles across the column's length and height.
+  [[nodiscard]] std::string dx_rule() const {
+    return at_most_rule("min(l0, h0)", std::min(column_length, column_height()), 4);
+  }
+
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const {
     implicit.validate();
@@ -140,9 +148,7 @@ struct GranularCollapse {
     require_in_range("static_friction_deg", static_friction_deg, 0.0, 90.0, true);
     if (!(dynamic_friction_deg > static_friction_deg && dynamic_friction_deg < 90.0))
       throw_invalid("dynamic_friction_deg", dynamic_friction_deg, "(static_friction_deg, 90)");
-    require_positive("dx", dx);
-    if (column_length < 4 * dx || column_height() < 4 * dx)
-      throw_invalid("dx", dx, "(0, min(l0, h0) / 4]: at least 4 particles across the column");
+    require_particles_across(dx, "min(l0, h0)", std::min(column_length, column_height()), 4);
     require_in_range("sound_speed_factor", sound_speed_factor, 1.0, 100.0);
     require_in_range("flume_length_factor", flume_length_factor, 1.5, 100.0);
     if (gate_layers < 1) throw_invalid("gate_layers", gate_layers, "[1, 100]");

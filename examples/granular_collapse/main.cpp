@@ -57,8 +57,9 @@ int main(int argc, char** argv) {
     cli.add_list("--profile-times", extra_times,
                  "extra times for profiles.csv [s], comma-separated, in [0, t-end] (besides 0, "
                  "t*, 2t*, ... and the final time, t* = sqrt(h0 / g))");
+    cli.append_help("--dx", setup.dx_rule() + " for the default column; default l0/50");
     if (!cli.parse(argc, argv)) {
-      std::cout << cli.usage();
+      std::cout << cli.exit_text();
       return 0;
     }
     silt::app::RunOptions options = cli.run();
@@ -114,6 +115,7 @@ int main(int argc, char** argv) {
           .set("peak_kinetic_energy_j_per_m", rest.peak())
           .set("mass_change", final_mass / initial_mass - 1);
       silt::app::write_summary(options, json);
+      silt::app::print_outputs(options, report, {"front.csv", "profiles.csv"});
       if (front > setup.flume_length() - 2 * setup.dx)
         std::cerr << "granular_collapse: warning: the grains reached the end of the flume\n";
       return 0;

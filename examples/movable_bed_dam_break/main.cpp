@@ -83,6 +83,7 @@ int simulate(const MovableBedDamBreak& setup, const silt::app::RunOptions& optio
       .set("ritter_front_m", setup.ritter_front(solver.time()))
       .set("lowest_bed_m", lowest_bed);
   silt::app::write_summary(options, json);
+  silt::app::print_outputs(options, report, {"front.csv", "profiles.csv"});
   if (front > setup.flume_length - 2 * setup.dx)
     std::cerr << "movable_bed_dam_break: warning: the water reached the end of the flume\n";
   return 0;
@@ -122,8 +123,9 @@ int main(int argc, char** argv) {
     cli.add_list("--profile-times", extra_times,
                  "extra times for profiles.csv [s], comma-separated, in [0, t-end] (besides "
                  "0, 0.25, 0.5, 0.75 and 1 s)");
+    cli.append_help("--dx", setup.dx_rule());
     if (!cli.parse(argc, argv)) {
-      std::cout << cli.usage();
+      std::cout << cli.exit_text();
       return 0;
     }
     const silt::app::RunOptions& options = cli.run();

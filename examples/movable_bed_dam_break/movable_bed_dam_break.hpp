@@ -18,6 +18,8 @@
 #include <string_view>
 #include <utility>
 
+#include "../common/spacing.hpp"
+
 namespace silt::examples {
 
 /// A flume 6 m long with a saturated sand bed 0.1 m thick over its whole length; a reservoir
@@ -130,10 +132,18 @@ struct MovableBedDamBreak {
     return p;
   }
 
+  /// The rule for dx: it must divide every length of the experiment (0.05 m with the defaults).
+  [[nodiscard]] std::string dx_rule() const {
+    return divides_rule(
+               common_divisor({flume_length, bed_thickness, reservoir_length, water_depth})) +
+           ", so that the flume, the bed, the reservoir and the water are whole numbers of "
+           "spacings";
+  }
+
   /// Throws std::invalid_argument naming the first parameter out of range. Each length of the
   /// experiment must be a whole number of spacings (within 1e-6 dx), so that the lattice
-  /// reproduces it (Scene rounds a block to whole spacings): dx = 0.05, 0.025, 0.0125, 0.01,
-  /// 0.005, ... with the defaults; and the bed must be at least 2 particles thick.
+  /// reproduces it (Scene rounds a block to whole spacings): dx must divide 0.05 m with the
+  /// defaults (dx_rule()); and the bed must be at least 2 particles thick.
   void validate() const {
     implicit.validate();
     require_positive("flume_length", flume_length);
@@ -145,20 +155,13 @@ struct MovableBedDamBreak {
     require_positive("water_density", water_density);
     require_positive("water_kinematic_viscosity", water_kinematic_viscosity);
     require_positive("eta_max", eta_max);
-    require_positive("dx", dx);
-    if (bed_thickness < 2 * dx - 1e-12)
-      throw_invalid("dx", dx, "(0, bed_thickness / 2]: at least 2 particles across the bed");
-    for (const auto& [name, length] :
-         {std::pair<std::string_view, double>{"flume_length", flume_length},
-          {"bed_thickness", bed_thickness},
-          {"reservoir_length", reservoir_length},
-          {"water_depth", water_depth}}) {
+    if (!(dx > 0) || !std::isfinite(dx)) reject_dx(dx, "must be a positive length");
+    for (const double length : {flume_length, bed_thickness, reservoir_length, water_depth}) {
       const double cells = length / dx;
-      if (std::abs(cells - std::round(cells)) > 1e-6)
-        throw_invalid("dx", dx,
-                      "a divisor of " + std::string(name) + " = " + std::to_string(length) +
-                          " m (whole particle spacings)");
+      if (std::abs(cells - std::round(cells)) > 1e-6) reject_dx(dx, dx_rule());
     }
+    if (bed_thickness < 2 * dx - 1e-12)
+      reject_dx(dx, at_most_rule("bed_thickness", bed_thickness, 2));
     require_in_range("sound_speed_factor", sound_speed_factor, 1.0, 100.0);
     require_in_range("smoothing_ratio", smoothing_ratio, 1.0, 4.0);
     require_in_range("wall_height_factor", wall_height_factor, 1.0, 10.0);

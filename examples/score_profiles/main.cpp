@@ -10,7 +10,8 @@
 // an optional header line, blank lines and lines starting with '#' are skipped. --x-offset
 // (m, default 0) is added to its x, e.g. 3 for data measured from the gate of the movable-bed
 // dam break. Prints R_x on stdout. Bad input (flags, unreadable or malformed files, no rows at
-// T) is reported on stderr with exit code 2.
+// T) is reported on stderr with exit code 2. Flags take "--flag value" or "--flag=value", each
+// once (app::CommandLine).
 //
 // The model profile is every station of P at T, linear between stations. Where the model's
 // column is empty: the bed is 0 (eroded to the floor); the free surface is the model's bed
@@ -39,56 +40,29 @@ using silt::app::UsageError;
 constexpr double time_tolerance = 1e-6;
 
 struct Options {
-  std::string profiles, measured, reference, column;
-  double time = std::numeric_limits<double>::quiet_NaN();
+  std::string profiles, measured, reference, column = "bed";
+  double time = 0.0;
   double x_offset = 0.0;
 };
 
-std::string usage() {
-  return "Usage: score_profiles --profiles <profiles.csv> --time <s> --column bed|free_surface\n"
-         "                      (--measured <file> [--x-offset <m>] | --reference-profiles "
-         "<profiles.csv>)\n"
-         "Prints the paper's R_x (Eq. 35) of the profile at --time against the measured one.\n";
-}
-
-double parse_double(std::string_view flag, std::string_view text) {
-  double value = 0;
-  if (!silt::app::detail::parse_number(text, value))
-    throw UsageError(std::string(flag) + ": expected a number, got '" + std::string(text) + "'");
-  return value;
-}
-
-/// Parses argv; returns false for --help.
-bool parse(int argc, char** argv, Options& o) {
-  for (int i = 1; i < argc; ++i) {
-    const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") return false;
-    if (i + 1 >= argc) throw UsageError(std::string(arg) + ": missing value (see --help)");
-    const std::string_view value = argv[++i];
-    if (arg == "--profiles") {
-      o.profiles = value;
-    } else if (arg == "--measured") {
-      o.measured = value;
-    } else if (arg == "--reference-profiles") {
-      o.reference = value;
-    } else if (arg == "--column") {
-      if (value != "bed" && value != "free_surface")
-        throw UsageError("--column: '" + std::string(value) + "' is not one of bed|free_surface");
-      o.column = value;
-    } else if (arg == "--time") {
-      o.time = parse_double(arg, value);
-      if (o.time < 0) throw UsageError("--time: must be >= 0");
-    } else if (arg == "--x-offset") {
-      o.x_offset = parse_double(arg, value);
-    } else {
-      throw UsageError("unknown option '" + std::string(arg) + "' (see --help)");
-    }
-  }
-  if (o.profiles.empty()) throw UsageError("--profiles is required (see --help)");
-  if (std::isnan(o.time)) throw UsageError("--time is required (see --help)");
-  if (o.column.empty()) throw UsageError("--column is required (see --help)");
-  if (o.measured.empty() == o.reference.empty())
+/// Parses argv into o; returns false for --help and --version (the caller prints
+/// cli.exit_text()). Throws UsageError naming the flag for a bad flag or value.
+bool parse(silt::app::CommandLine& cli, int argc, char** argv, Options& o) {
+  cli.add_option("--profiles", o.profiles, "the model's profiles.csv (t, x, free_surface, bed)");
+  cli.add_option("--time", o.time, "time of the profile to score [s]",
+                 silt::app::Range::at_least(0));
+  cli.add_choice("--column", o.column, "the height to score", {"bed", "free_surface"});
+  cli.add_option("--measured", o.measured,
+                 "measured profile: x and height [m] a line (give this or --reference-profiles)");
+  cli.add_option("--x-offset", o.x_offset, "added to the measured x [m]", silt::app::Range{});
+  cli.add_option("--reference-profiles", o.reference,
+                 "another run's profiles.csv taken as the measurement (or give --measured)");
+  for (const char* flag : {"--profiles", "--time", "--column"}) cli.require(flag);
+  if (!cli.parse(argc, argv)) return false;
+  if (cli.given("--measured") == cli.given("--reference-profiles"))
     throw UsageError("give exactly one of --measured and --reference-profiles (see --help)");
+  if (cli.given("--x-offset") && !cli.given("--measured"))
+    throw UsageError("--x-offset: applies to --measured only (see --help)");
   return true;
 }
 
@@ -165,12 +139,12 @@ Rows read_profiles(const std::string& path, double t) {
   }
   if (rows.x.empty()) {
     std::string list;
-    for (const double v : times) list += (list.empty() ? "" : ", ") + std::to_string(v);
-    throw UsageError("'" + path + "' has no profile at t = " + std::to_string(t) +
+    for (const double v : times) list += (list.empty() ? "" : ", ") + silt::io::number_text(v);
+    throw UsageError("'" + path + "' has no profile at t = " + silt::io::number_text(t) +
                      " s (times: " + (list.empty() ? "none" : list) + ")");
   }
   if (!std::is_sorted(rows.x.begin(), rows.x.end()))
-    throw UsageError("'" + path + "': x is not sorted at t = " + std::to_string(t));
+    throw UsageError("'" + path + "': x is not sorted at t = " + silt::io::number_text(t));
   return rows;
 }
 
@@ -222,8 +196,11 @@ std::vector<ProfilePoint> read_measured(const std::string& path, double x_offset
 int main(int argc, char** argv) {
   return silt::app::guarded_main("score_profiles", [&] {
     Options o;
-    if (!parse(argc, argv, o)) {
-      std::cout << usage();
+    silt::app::CommandLine cli("score_profiles",
+                               "Prints the paper's R_x (Eq. 35) of the profile at --time against a "
+                               "measured profile or another run's.");
+    if (!parse(cli, argc, argv, o)) {
+      std::cout << cli.exit_text();
       return 0;
     }
     const Rows rows = read_profiles(o.profiles, o.time);
@@ -231,7 +208,8 @@ int main(int argc, char** argv) {
                               ? reference_points(read_profiles(o.reference, o.time), o.column)
                               : read_measured(o.measured, o.x_offset);
     if (measured.empty())
-      throw UsageError("the reference has no " + o.column + " at t = " + std::to_string(o.time));
+      throw UsageError("the reference has no " + o.column +
+                       " at t = " + silt::io::number_text(o.time));
     const double r_x = silt::analysis::profile_error(measured, model_profile(rows, o.column));
     std::printf("%.6g\n", r_x);
     return 0;

@@ -58,7 +58,7 @@ using silt::examples::TimeSeries;
 
 /// A summary key with a time in it: "rx_t0.66".
 std::string timed_key(const std::string& prefix, double t) {
-  return prefix + "_t" + silt::app::detail::number_text(t);
+  return prefix + "_t" + silt::io::number_text(t);
 }
 
 /// Base-pressure samples every this much simulated time, s.
@@ -186,6 +186,7 @@ int simulate(const SubmergedCollapse& setup, const silt::app::RunOptions& option
           "excess_pressure_max_pa",
           excess.value.empty() ? nan : *std::max_element(excess.value.begin(), excess.value.end()));
   silt::app::write_summary(options, json);
+  silt::app::print_outputs(options, report, {"front.csv", "profiles.csv", "pore_pressure.csv"});
   if (!data)
     std::cerr << "submerged_collapse: warning: no data under " << SILT_DATA_DIR
               << "/rondon2011: no comparison in summary.json\n";
@@ -224,8 +225,9 @@ int main(int argc, char** argv) {
     cli.add_list("--profile-times", extra_times,
                  "extra times for profiles.csv [s], comma-separated, in [0, t-end] (besides 0, "
                  "the measured 0.66, 1.32, 2, 4 s and the final time)");
+    cli.append_help("--dx", setup.dx_rule());
     if (!cli.parse(argc, argv)) {
-      std::cout << cli.usage();
+      std::cout << cli.exit_text();
       return 0;
     }
     const silt::app::RunOptions options = cli.run();

@@ -24,6 +24,8 @@
 #include <utility>
 #include <vector>
 
+#include "../common/spacing.hpp"
+
 namespace silt::examples {
 
 /// A column of glass beads l0 = 6 cm long and h0 = 4.8 cm high, saturated with a viscous
@@ -132,6 +134,11 @@ struct SubmergedCollapse {
     return phases;
   }
 
+  /// The rule for dx: at least 4 particles across the column's length and height.
+  [[nodiscard]] std::string dx_rule() const {
+    return at_most_rule("min(l0, h0)", std::min(column_length, column_height), 4);
+  }
+
   /// Throws std::invalid_argument naming the first parameter out of range.
   void validate() const {
     implicit.validate();
@@ -145,9 +152,7 @@ struct SubmergedCollapse {
       throw_invalid("saturated_density", saturated_density, "(fluid_density, inf)");
     require_positive("fluid_density", fluid_density);
     require_positive("fluid_viscosity", fluid_viscosity);
-    require_positive("dx", dx);
-    if (column_length < 4 * dx || column_height < 4 * dx)
-      throw_invalid("dx", dx, "(0, min(l0, h0) / 4]: at least 4 particles across the column");
+    require_particles_across(dx, "min(l0, h0)", std::min(column_length, column_height), 4);
     require_in_range("sound_speed_factor", sound_speed_factor, 1.0, 100.0);
     require_in_range("wall_height_factor", wall_height_factor, 1.0, 10.0);
     phases().validate();

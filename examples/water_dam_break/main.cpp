@@ -27,13 +27,15 @@ int main(int argc, char** argv) {
     cli.add_option("--sound-speed-factor", setup.sound_speed_factor,
                    "c_0 as a multiple of sqrt(2 g H), the largest free-fall speed", 1.0, 100.0);
     cli.add_option("--smoothing-ratio", setup.smoothing_ratio, "h / dx", 1.0, 4.0);
+    cli.append_help("--dx", setup.dx_rule() + " for the default L; default L/50");
     if (!cli.parse(argc, argv)) {
-      std::cout << cli.usage();
+      std::cout << cli.exit_text();
       return 0;
     }
     silt::app::RunOptions options = cli.run();
     if (!cli.given("--dx")) options.dx = setup.column_width / 50;  // default L/50
     setup.dx = options.dx;
+    setup.validate();  // before any output folder exists
     silt::app::set_thread_count(options.threads);
 
     auto solver = setup.make_solver();
@@ -53,6 +55,7 @@ int main(int argc, char** argv) {
     auto json = silt::app::summary("water_dam_break", solver, options, report);
     json.set("column_width_m", setup.column_width).set("final_front_m", front);
     silt::app::write_summary(options, json);
+    silt::app::print_outputs(options, report, {"front.csv"});
     return 0;
   });
 }

@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <silt/silt.hpp>
+#include <string>
+
+#include "../common/spacing.hpp"
 
 namespace silt::examples {
 
@@ -24,7 +27,13 @@ struct WaterDamBreak {
 
   [[nodiscard]] double column_height() const { return 2 * column_width; }
 
+  /// The rule for dx: at least 4 particles across the column.
+  [[nodiscard]] std::string dx_rule() const { return at_most_rule("L", column_width, 4); }
+  /// Throws std::invalid_argument if dx breaks dx_rule() (column_width > 0 is the caller's).
+  void validate() const { require_particles_across(dx, "L", column_width, 4); }
+
   [[nodiscard]] Solver make_solver() const {
+    validate();
     const double L = column_width, g = 9.81;
     Scene<2> scene(dx);
     scene.add_fluid_block({{0, 0}, {L, 2 * L}});

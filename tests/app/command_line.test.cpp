@@ -121,9 +121,20 @@ TEST_CASE("every flag is read in both syntaxes") {
     CHECK(example.no_viscosity);
   }
   Example example;
-  REQUIRE(parse(example.command_line, {"--profile-times=", "--dx=1", "--dx", "1e-3"}));
+  REQUIRE(parse(example.command_line, {"--profile-times=", "--dx=1"}));
   CHECK(example.profile_times.empty());
-  CHECK(example.command_line.run().dx == 0.001);  // the last value given wins
+  CHECK(example.command_line.run().dx == 1.0);
+}
+
+TEST_CASE("a flag given twice is refused, naming the flag and both values") {
+  using Catch::Matchers::Contains;
+  CHECK_THAT(usage_error({"--dx", "0.04", "--dx", "0.05"}),
+             Contains("--dx: given twice") && Contains("'0.04' then '0.05'"));
+  CHECK_THAT(usage_error({"--dx=0.04", "--t-end", "1", "--dx", "0.04"}),
+             Contains("--dx: given twice"));
+  CHECK_THAT(usage_error({"--quiet", "--quiet"}), Contains("--quiet: given twice"));
+  CHECK_THAT(usage_error({"--profile-times=", "--profile-times", "1"}),
+             Contains("--profile-times: given twice"));
 }
 
 TEST_CASE("each mistake throws UsageError naming the flag, the value and the range") {
@@ -163,20 +174,62 @@ TEST_CASE("--help and -h stop parsing and usage lists every flag") {
   for (const char* help : {"--help", "-h"}) {
     Example example;
     CHECK_FALSE(parse(example.command_line, {"--dx", "0.5", help, "--bogus"}));
+    CHECK(example.command_line.exit_text() == example.command_line.usage());
   }
   const Example example;
   const std::string usage = example.command_line.usage();
   CHECK(usage.starts_with("Usage: dam_break [options]\nA 2D dam break.\n"));
-  for (const char* flag : {"--dx <m>", "--t-end <s>", "--out <dir>", "--threads <n>",
-                           "--frames-every <s>", "--quiet", "--cfl <x>", "--layers <n>",
-                           "--label <text>", "--effective-pressure <terzaghi|fourtakas-rogers>",
-                           "--profile-times <x,...>", "--no-viscosity", "-h, --help"}) {
+  for (const char* flag :
+       {"--dx <m>", "--t-end <s>", "--out <dir>", "--threads <n>", "--frames-every <s>", "--quiet",
+        "--cfl <x>", "--layers <n>", "--label <text>",
+        "--effective-pressure <terzaghi|fourtakas-rogers>", "--profile-times <x,...>",
+        "--no-viscosity", "-h, --help", "--version"}) {
     CHECK_THAT(usage, Catch::Matchers::Contains(flag));
   }
   CHECK_THAT(usage, Catch::Matchers::Contains("Courant number (in [0, 1]) [default: 0.25]"));
   CHECK_THAT(usage, Catch::Matchers::Contains("[default: 0.01]"));
   CHECK_THAT(usage, Catch::Matchers::Contains("[default: out/dam_break]"));
   CHECK_THAT(usage, Catch::Matchers::Contains("[default: 0.5,1]"));
+}
+
+TEST_CASE("--version stops parsing and names the program and silt's version") {
+  Example example;
+  CHECK_FALSE(parse(example.command_line, {"--bogus", "--version"}));
+  CHECK(example.command_line.exit_text() == "dam_break (silt " SILT_VERSION_STRING ")\n");
+  CHECK(example.command_line.version_text() == example.command_line.exit_text());
+}
+
+TEST_CASE("a tool's command line has only its own flags, some required") {
+  using Catch::Matchers::Contains;
+  std::string profiles;
+  double time = 0;
+  CommandLine tool("score", "Scores a profile.");
+  tool.add_option("--profiles", profiles, "profiles.csv");
+  tool.add_option("--time", time, "time [s]", silt::app::Range::at_least(0));
+  tool.require("--profiles");
+  tool.append_help("--time", "a time the file holds");
+  const std::string usage = tool.usage();
+  CHECK_THAT(usage, Contains("--profiles <text>  profiles.csv [required]"));
+  CHECK_THAT(usage, Contains("time [s] (>= 0); a time the file holds [default: 0]"));
+  CHECK_THAT(usage, !Contains("--dx") && !Contains("--threads"));
+  const auto error = [&](std::initializer_list<const char*> args) -> std::string {
+    try {
+      parse(tool, args);
+    } catch (const UsageError& e) {
+      return e.what();
+    }
+    return "";
+  };
+  CHECK_THAT(error({"--time", "1"}), Contains("--profiles is required"));
+  CHECK_THAT(error({"--dx", "1"}), Contains("unknown option '--dx'"));
+  CommandLine again("score", "");
+  again.add_option("--profiles", profiles, "profiles.csv");
+  again.add_option("--time", time, "time [s]", silt::app::Range::at_least(0));
+  again.require("--profiles");
+  CHECK(parse(again, {"--profiles=p.csv", "--time", "0.5"}));
+  CHECK(profiles == "p.csv");
+  CHECK(time == 0.5);
+  CHECK_THROWS_AS(again.require("--bogus"), std::invalid_argument);
 }
 
 TEST_CASE("defaults outside their own range are a programming error") {

@@ -1,10 +1,16 @@
 # SPDX-License-Identifier: MIT
 # Runs an example program and checks its exit code and outputs (cmake -P script).
 #   -DEXE=<program> -DOUT=<folder> -DMODE=smoke|bad_flag|restart -DARGS=<;-list of arguments>
+#   smoke: runs ARGS without --quiet; stdout must be the banner ("<program>: <n> particles
+#   (<m> fluid), dx = ..., output in OUT...") first and "<program>: wrote summary.json ... in
+#   OUT..." last.
+#   bad_flag: exit code 2, one line on stderr (matching the regex EXPECT if given), no OUT.
 #   restart: runs ARGS with --checkpoint-every, resumes from the first checkpoint in a second
-#   folder, and requires both summaries to carry the same state_hash.
+#   folder, and requires both summaries to carry the same state_hash and steps (the total),
+#   the resumed one fewer steps_this_run; both are --quiet: nothing on stdout.
 #   -DKEYS=<;-list of summary.json keys that must be present> -DFILES=<;-list of files under OUT>
 file(REMOVE_RECURSE "${OUT}")
+get_filename_component(program "${EXE}" NAME)
 if(MODE STREQUAL "bad_flag")
   execute_process(COMMAND "${EXE}" ${ARGS} --out "${OUT}" RESULT_VARIABLE code
                   OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -16,6 +22,9 @@ if(MODE STREQUAL "bad_flag")
   if(NOT newline EQUAL -1 OR err STREQUAL "")
     message(FATAL_ERROR "expected one line on stderr for '${ARGS}', got: ${err}")
   endif()
+  if(DEFINED EXPECT AND NOT err MATCHES "${EXPECT}")
+    message(FATAL_ERROR "the message for '${ARGS}' does not match '${EXPECT}': ${err}")
+  endif()
   if(EXISTS "${OUT}")
     message(FATAL_ERROR "a rejected command line created the output folder ${OUT}")
   endif()
@@ -24,7 +33,7 @@ if(MODE STREQUAL "bad_flag")
 endif()
 if(MODE STREQUAL "restart")
   execute_process(COMMAND "${EXE}" ${ARGS} --checkpoint-every ${CHECKPOINT_EVERY} --out "${OUT}/full"
-                  --quiet RESULT_VARIABLE code ERROR_VARIABLE err)
+                  --quiet RESULT_VARIABLE code OUTPUT_VARIABLE out_full ERROR_VARIABLE err)
   if(NOT code EQUAL 0)
     message(FATAL_ERROR "uninterrupted run failed with ${code}: ${err}")
   endif()
@@ -36,24 +45,50 @@ if(MODE STREQUAL "restart")
   endif()
   list(GET checkpoints 0 first)
   execute_process(COMMAND "${EXE}" ${ARGS} --restart "${first}" --out "${OUT}/resumed" --quiet
-                  RESULT_VARIABLE code ERROR_VARIABLE err)
+                  RESULT_VARIABLE code OUTPUT_VARIABLE out_resumed ERROR_VARIABLE err)
   if(NOT code EQUAL 0)
     message(FATAL_ERROR "resumed run failed with ${code}: ${err}")
   endif()
+  if(NOT "${out_full}${out_resumed}" STREQUAL "")
+    message(FATAL_ERROR "--quiet runs printed on stdout: ${out_full}${out_resumed}")
+  endif()
   file(READ "${OUT}/full/summary.json" full)
   file(READ "${OUT}/resumed/summary.json" resumed)
-  string(JSON hash_full GET "${full}" state_hash)
-  string(JSON hash_resumed GET "${resumed}" state_hash)
-  if(NOT hash_full STREQUAL hash_resumed)
-    message(FATAL_ERROR "resumed run ended in state ${hash_resumed}, uninterrupted in ${hash_full}")
+  foreach(key IN ITEMS state_hash steps steps_this_run)
+    string(JSON ${key}_full GET "${full}" ${key})
+    string(JSON ${key}_resumed GET "${resumed}" ${key})
+  endforeach()
+  if(NOT state_hash_full STREQUAL state_hash_resumed)
+    message(FATAL_ERROR
+      "resumed run ended in state ${state_hash_resumed}, uninterrupted in ${state_hash_full}")
   endif()
-  message(STATUS "resumed from ${first}: state_hash ${hash_full} in both runs")
+  if(NOT steps_resumed EQUAL steps_full OR NOT steps_this_run_full EQUAL steps_full OR
+     NOT steps_this_run_resumed LESS steps_full)
+    message(FATAL_ERROR "steps (the total) / steps_this_run: uninterrupted ${steps_full} / "
+      "${steps_this_run_full}, resumed ${steps_resumed} / ${steps_this_run_resumed}")
+  endif()
+  message(STATUS "resumed from ${first}: state_hash ${state_hash_full} and ${steps_full} steps in "
+    "both runs, ${steps_this_run_resumed} of them in the resumed one")
   return()
 endif()
-execute_process(COMMAND "${EXE}" ${ARGS} --out "${OUT}" --quiet RESULT_VARIABLE code
-                ERROR_VARIABLE err)
+execute_process(COMMAND "${EXE}" ${ARGS} --out "${OUT}" RESULT_VARIABLE code
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "${EXE} failed with ${code}: ${err}")
+endif()
+# stdout: the banner first, the line naming what was written last.
+string(STRIP "${out}" out)
+string(REPLACE "\n" ";" lines "${out}")
+list(GET lines 0 banner)
+list(GET lines -1 done)
+string(FIND "${banner}" ", output in ${OUT}" banner_out)
+if(NOT banner MATCHES "^${program}: [0-9]+ particles \\([0-9]+ fluid\\), dx = [0-9.e+-]+ m, [0-9]+ threads?, to t = [0-9.e+-]+ s, output in "
+   OR banner_out EQUAL -1)
+  message(FATAL_ERROR "stdout does not start with the banner: ${out}")
+endif()
+string(FIND "${done}" " in ${OUT}" done_out)
+if(NOT done MATCHES "^${program}: wrote summary.json" OR done_out EQUAL -1)
+  message(FATAL_ERROR "stdout does not end with the outputs line: ${out}")
 endif()
 if(KEYS)
   file(READ "${OUT}/summary.json" summary)

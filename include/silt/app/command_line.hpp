@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 /// @file
 /// The command line every example shares: common run flags (--dx, --t-end, --out, --threads,
-/// --frames-every, --quiet), per-example options checked at parse time, usage text, and a main()
-/// wrapper that turns errors into exit codes.
+/// --frames-every, --quiet, ...), per-example options checked at parse time, --help and
+/// --version, usage text, and a main() wrapper that turns errors into exit codes.
 #pragma once
 
 #ifdef _OPENMP
@@ -18,6 +18,8 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <silt/io/number_text.hpp>
+#include <silt/version.hpp>
 #include <silt/viscous_stage/explicit.hpp>
 #include <silt/viscous_stage/implicit.hpp>
 #include <stdexcept>
@@ -41,13 +43,14 @@ inline int default_thread_count() {
 
 /// The flags every example has; an example passes its own defaults to CommandLine.
 struct RunOptions {
-  double dx = 0.0;                       ///< --dx <m>: initial particle spacing (> 0)
-  double t_end = 0.0;                    ///< --t-end <s>: simulated end time (> 0)
-  std::filesystem::path out = "out";     ///< --out <dir>: output folder (non-empty)
+  std::string program{};              ///< the program's name, for the banner (set by CommandLine)
+  double dx = 0.0;                    ///< --dx <m>: initial particle spacing (> 0)
+  double t_end = 0.0;                 ///< --t-end <s>: simulated end time (> 0)
+  std::filesystem::path out = "out";  ///< --out <dir>: output folder (non-empty)
   int threads = default_thread_count();  ///< --threads <n>: OpenMP threads (>= 1)
-  double frames_every = 0.0;      ///< --frames-every <s>: simulated time between frames (0 = none)
-  bool quiet = false;             ///< --quiet: no progress on stderr
-  double checkpoint_every = 0.0;  ///< --checkpoint-every <s>: simulated time between checkpoints
+  double frames_every = 0.0;  ///< --frames-every <s>: simulated time between frames (0 = none)
+  bool quiet = false;  ///< --quiet: no banner or done line on stdout, no progress on stderr
+  double checkpoint_every = 0.0;    ///< --checkpoint-every <s>: simulated time between checkpoints
   std::filesystem::path restart{};  ///< --restart <file>: resume from this checkpoint (empty: none)
 };
 
@@ -83,11 +86,7 @@ struct Range {
 namespace detail {
 
 /// Shortest round-trip text of a number ("0.01", "1e-05", "inf").
-inline std::string number_text(double value) {
-  if (std::isinf(value)) return value > 0 ? "inf" : "-inf";
-  char buffer[32];
-  return {buffer, std::to_chars(buffer, buffer + sizeof buffer, value).ptr};
-}
+using io::number_text;
 
 /// Parses the whole of text as a number of type T (double or int); nullopt-like false on
 /// malformed text, trailing garbage, overflow, NaN or infinity. A leading '+' is accepted.
@@ -106,7 +105,7 @@ bool parse_number(std::string_view text, T& value) {
 
 inline std::string Range::text() const {
   const bool has_min = std::isfinite(min), has_max = std::isfinite(max);
-  const auto num = detail::number_text;
+  const auto num = [](double value) { return detail::number_text(value); };
   if (has_min && has_max) {
     return "in " + std::string(exclusive_min ? "(" : "[") + num(min) + ", " + num(max) +
            (exclusive_max ? ")" : "]");
@@ -116,13 +115,19 @@ inline std::string Range::text() const {
   return "any number";
 }
 
-/// The command line of one example: the RunOptions flags plus the example's own options.
-/// Options write into variables the caller owns, which must outlive parse(). Not copyable.
+/// The command line of one example: the RunOptions flags plus the example's own options (or,
+/// for a tool, its own options only). Options write into variables the caller owns, which must
+/// outlive parse(). Each flag may be given once. Not copyable.
 class CommandLine {
  public:
   /// A command line for program with the example's defaults; throws std::invalid_argument if a
   /// default breaks its own range.
   CommandLine(std::string program, std::string description, RunOptions defaults);
+  /// A command line with none of the RunOptions flags (a tool such as score_profiles).
+  CommandLine(std::string program, std::string description)
+      : program_(std::move(program)), description_(std::move(description)) {
+    run_.program = program_;
+  }
   CommandLine(const CommandLine&) = delete;
   CommandLine& operator=(const CommandLine&) = delete;
 
@@ -144,15 +149,28 @@ class CommandLine {
   /// A switch without value that sets target to true.
   void add_flag(std::string flag, bool& target, std::string help);
 
-  /// Parses argv ("--flag value" and "--flag=value"). Returns false if --help or -h was given
-  /// (the caller prints usage() to stdout and exits 0). Throws UsageError with a one-line
-  /// message naming the flag for an unknown flag, a missing value, a malformed number or a value
-  /// out of range.
+  /// Marks flag (already added) as one parse() requires.
+  void require(std::string_view flag) { find(flag).required = true; }
+  /// Adds text to the help of flag (already added), e.g. a rule that depends on other options.
+  void append_help(std::string_view flag, const std::string& text) {
+    find(flag).help += "; " + text;
+  }
+
+  /// Parses argv ("--flag value" and "--flag=value"). Returns false if --help, -h or --version
+  /// was given (the caller prints exit_text() to stdout and exits 0). Throws UsageError with a
+  /// one-line message naming the flag for an unknown flag, a flag given twice, a missing value,
+  /// a malformed number, a value out of range or a required flag left out.
   bool parse(int argc, const char* const* argv);
   /// The common run options after parse().
   [[nodiscard]] const RunOptions& run() const { return run_; }
   /// Every flag with its value, help text, valid range and default.
   [[nodiscard]] std::string usage() const;
+  /// "<program> (silt <version>)" and a newline.
+  [[nodiscard]] std::string version_text() const {
+    return program_ + " (silt " SILT_VERSION_STRING ")\n";
+  }
+  /// What to print when parse() returned false: version_text() after --version, else usage().
+  [[nodiscard]] std::string exit_text() const { return version_asked_ ? version_text() : usage(); }
 
   /// Whether parse() saw flag (for defaults that depend on other options).
   [[nodiscard]] bool given(std::string_view flag) const {
@@ -167,9 +185,18 @@ class CommandLine {
     std::string help;        // with the valid values, if restricted
     std::string default_text;
     std::function<void(std::string_view value)> apply;  // throws UsageError
+    bool required = false;                              // see require()
     bool given = false;                                 // set by parse()
+    std::string given_text{};                           // the value parse() saw
   };
   void add(Option option);
+  Option& find(std::string_view flag) {
+    const auto option = std::find_if(options_.begin(), options_.end(),
+                                     [&](const Option& o) { return o.flag == flag; });
+    if (option == options_.end())
+      throw std::invalid_argument("CommandLine: no flag " + std::string(flag));
+    return *option;
+  }
   [[noreturn]] static void fail(const std::string& flag, const std::string& message) {
     throw UsageError(flag + ": " + message);
   }
@@ -178,12 +205,14 @@ class CommandLine {
   std::string description_;
   RunOptions run_;
   std::vector<Option> options_;
+  bool version_asked_ = false;  // set by parse()
 };
 
 inline CommandLine::CommandLine(std::string program, std::string description, RunOptions defaults)
     : program_(std::move(program)),
       description_(std::move(description)),
       run_(std::move(defaults)) {
+  run_.program = program_;
   add_option("--dx", run_.dx, "initial particle spacing [m]", Range::above(0));
   add_option("--t-end", run_.t_end, "simulated end time [s]", Range::above(0));
   add({"--out", "<dir>", "output folder", run_.out.string(), [this](std::string_view value) {
@@ -194,7 +223,7 @@ inline CommandLine::CommandLine(std::string program, std::string description, Ru
   add_option("--threads", run_.threads, "OpenMP threads", 1, INT_MAX);
   add_option("--frames-every", run_.frames_every,
              "simulated time between ParaView frames [s], 0 for none", Range::at_least(0));
-  add_flag("--quiet", run_.quiet, "no progress on stderr");
+  add_flag("--quiet", run_.quiet, "no banner or done line on stdout, no progress on stderr");
   add_option("--checkpoint-every", run_.checkpoint_every,
              "simulated time between checkpoints under <out>/checkpoints/ [s], 0 for none",
              Range::at_least(0));
@@ -302,7 +331,7 @@ inline void CommandLine::add_flag(std::string flag, bool& target, std::string he
 
 inline void CommandLine::add(Option option) {
   if (option.flag.size() < 3 || !option.flag.starts_with("--") || option.flag == "--help" ||
-      option.flag.find('=') != std::string::npos) {
+      option.flag == "--version" || option.flag.find('=') != std::string::npos) {
     throw std::invalid_argument("CommandLine: invalid flag name '" + option.flag + "'");
   }
   for (const Option& other : options_) {
@@ -316,7 +345,10 @@ inline void CommandLine::add(Option option) {
 inline bool CommandLine::parse(int argc, const char* const* argv) {
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
-    if (arg == "--help" || arg == "-h") return false;
+    if (arg == "--help" || arg == "-h" || arg == "--version") {
+      version_asked_ = arg == "--version";
+      return false;
+    }
   }
   for (int i = 1; i < argc; ++i) {
     const std::string_view arg = argv[i];
@@ -331,17 +363,28 @@ inline bool CommandLine::parse(int argc, const char* const* argv) {
     const auto option = std::find_if(options_.begin(), options_.end(),
                                      [&](const Option& o) { return o.flag == flag; });
     if (option == options_.end()) throw UsageError("unknown option '" + flag + "' (see --help)");
-    option->given = true;
+    std::string_view value;
     if (option->value_name.empty()) {
       if (equals != std::string_view::npos) fail(flag, "takes no value");
-      option->apply({});
     } else if (equals != std::string_view::npos) {
-      option->apply(arg.substr(equals + 1));
+      value = arg.substr(equals + 1);
     } else if (i + 1 < argc && !std::string_view(argv[i + 1]).starts_with("--")) {
-      option->apply(argv[++i]);
+      value = argv[++i];
     } else {
       fail(flag, "missing value " + option->value_name);
     }
+    if (option->given) {
+      fail(flag, option->value_name.empty() ? "given twice (give each flag once)"
+                                            : "given twice, '" + option->given_text + "' then '" +
+                                                  std::string(value) + "' (give each flag once)");
+    }
+    option->given = true;
+    option->given_text = value;
+    option->apply(value);
+  }
+  for (const Option& option : options_) {
+    if (option.required && !option.given)
+      throw UsageError(option.flag + " is required (see --help)");
   }
   return true;
 }
@@ -361,12 +404,20 @@ inline std::string CommandLine::usage() const {
     if (left.size() > width) left += "\n" + std::string(width + 2, ' ');
     left.resize(std::max(left.size(), width), ' ');
     out += "  " + left + "  " + option.help;
-    if (!option.value_name.empty()) out += " [default: " + option.default_text + "]";
+    if (option.required) {
+      out += " [required]";
+    } else if (!option.value_name.empty()) {
+      out += " [default: " + option.default_text + "]";
+    }
     out += '\n';
   }
-  std::string help = "-h, --help";
-  help.resize(width, ' ');
-  out += "  " + help + "  show this help and exit\n";
+  for (const auto& [flag, help] :
+       {std::pair<std::string, std::string_view>{"-h, --help", "show this help and exit"},
+        {"--version", "print the version and exit"}}) {
+    std::string left = flag;
+    left.resize(width, ' ');
+    out += "  " + left + "  " + std::string(help) + "\n";
+  }
   return out;
 }
 

@@ -4,25 +4,34 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <silt/app/command_line.hpp>
 #include <silt/app/progress.hpp>
 #include <silt/io/atomic_file.hpp>
 #include <silt/io/checkpoint.hpp>
 #include <silt/io/json.hpp>
+#include <silt/io/number_text.hpp>
 #include <silt/io/particle_frame.hpp>
 #include <silt/io/vtk.hpp>
 #include <silt/solver/health.hpp>
+#include <silt/version.hpp>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace silt::app {
 
 /// What a finished run measured.
 struct RunReport {
-  std::size_t steps = 0;
+  std::size_t steps = 0;           ///< the solver's steps from t = 0 (a resumed run's included)
+  std::size_t steps_this_run = 0;  ///< the steps this invocation took
   double simulated_seconds = 0;
   double wall_seconds = 0;
-  double particle_steps_per_second = 0;
+  double particle_steps_per_second = 0;  ///< of this invocation's steps
+  std::size_t frames_written = 0;
+  std::size_t checkpoints_written = 0;
   std::uint64_t state_hash = 0;  ///< io::state_hash of the final state
 };
 
@@ -47,13 +56,43 @@ struct Cadence {
   return options.out / "checkpoints" / ("checkpoint_" + name + ".silt");
 }
 
-/// Runs `solver` to options.t_end, first restoring options.restart if given. Writes a frame
-/// at the start and every options.frames_every (none if 0) to <out>/frames.pvd and
-/// <out>/frames/, a checkpoint every options.checkpoint_every, calls `after_step(solver)` after
-/// every step (for the example's own measurements) and shows progress on stderr unless quiet.
+/// The banner run() prints on stdout: "<program>: <n> particles (<m> fluid), dx = <dx> m,
+/// <k> threads, to t = <t_end> s, output in <out>", after "resuming <file> at t = ..." for a
+/// restart.
+template <class Solver>
+[[nodiscard]] std::string banner(const Solver& solver, const RunOptions& options) {
+  std::string text = options.program.empty() ? "run" : options.program;
+  text += ": ";
+  if (!options.restart.empty()) {
+    text += "resuming " + options.restart.string() + " at t = " + io::number_text(solver.time()) +
+            " s (step " + std::to_string(solver.steps()) + "), ";
+  }
+  text += std::to_string(solver.size()) + " particles (" + std::to_string(solver.fluid_count()) +
+          " fluid), dx = " + io::number_text(options.dx) + " m, " +
+          std::to_string(options.threads) + (options.threads == 1 ? " thread" : " threads") +
+          ", to t = " + io::number_text(options.t_end) + " s, output in " + options.out.string();
+  return text;
+}
+
+/// Runs `solver` to options.t_end, first restoring options.restart if given. Prints banner() on
+/// stdout, writes a frame at the start and every options.frames_every (none if 0) to
+/// <out>/frames.pvd and <out>/frames/, a checkpoint every options.checkpoint_every, calls
+/// `after_step(solver)` at the start and after every step (for the example's own measurements)
+/// and shows progress on stderr; quiet prints neither banner nor progress.
+///
+/// The rates of the initial (or restored) state are evaluated first, so that frame 0 and the
+/// first measurement show its pressure, effective pressure, viscosity, strain and density
+/// rates rather than the zeros of fields no step has computed yet. That rewrites transient
+/// fields only (with boundary::Extrapolated also the walls' density, from the fluid, which the
+/// first step does again), so the run stays bit-identical: the same state_hash.
 template <class Solver, class AfterStep>
 RunReport run(Solver& solver, const RunOptions& options, AfterStep&& after_step) {
   if (!options.restart.empty()) io::read_checkpoint(solver, options.restart);
+  solver.evaluate_rates();
+  if (!options.quiet) {
+    std::printf("%s\n", banner(solver, options).c_str());
+    std::fflush(stdout);
+  }
   std::filesystem::create_directories(options.out);
   io::VtkSeries frames(options.out);
   Cadence frame_cadence{options.frames_every, solver.time()};
@@ -61,10 +100,12 @@ RunReport run(Solver& solver, const RunOptions& options, AfterStep&& after_step)
     if (frame_cadence.due(solver.time())) frames.write(solver.time(), io::particle_frame(solver));
   };
   Cadence checkpoint_cadence{options.checkpoint_every, solver.time() + options.checkpoint_every};
+  std::size_t checkpoints = 0;
   auto maybe_checkpoint = [&] {
     if (!checkpoint_cadence.due(solver.time())) return;
     std::filesystem::create_directories(options.out / "checkpoints");
     io::write_checkpoint(solver, checkpoint_path(options, solver.steps()));
+    ++checkpoints;
   };
   const std::size_t first_step = solver.steps();
   Progress progress(options.t_end, solver.size(), options.quiet);
@@ -90,16 +131,19 @@ RunReport run(Solver& solver, const RunOptions& options, AfterStep&& after_step)
     after_step(solver);
     maybe_frame();
     maybe_checkpoint();
-    progress.update(solver.time(), solver.steps());
+    progress.update(solver.time(), solver.steps() - first_step);
   }
-  progress.finish(solver.time(), solver.steps());
+  progress.finish(solver.time(), solver.steps() - first_step);
   RunReport report;
-  report.steps = solver.steps() - first_step;
+  report.steps = solver.steps();
+  report.steps_this_run = solver.steps() - first_step;
   report.simulated_seconds = solver.time();
+  report.frames_written = frames.frames_written();
+  report.checkpoints_written = checkpoints;
   report.state_hash = io::state_hash(solver);
   report.wall_seconds = progress.wall_seconds();
-  report.particle_steps_per_second =
-      static_cast<double>(report.steps) * static_cast<double>(solver.size()) / report.wall_seconds;
+  report.particle_steps_per_second = static_cast<double>(report.steps_this_run) *
+                                     static_cast<double>(solver.size()) / report.wall_seconds;
   return report;
 }
 
@@ -117,9 +161,11 @@ template <class Solver>
                                      const RunOptions& options, const RunReport& report) {
   io::JsonObject json;
   json.set("case", case_name)
+      .set("silt_version", SILT_VERSION_STRING)
       .set("particles", solver.size())
       .set("fluid_particles", solver.fluid_count())
       .set("steps", report.steps)
+      .set("steps_this_run", report.steps_this_run)
       .set("dx", options.dx)
       .set("threads", options.threads)
       .set("simulated_seconds", report.simulated_seconds)
@@ -147,6 +193,36 @@ template <class Solver>
 /// Writes <out>/summary.json atomically.
 inline void write_summary(const RunOptions& options, const io::JsonObject& json) {
   io::write_file_atomically(options.out / "summary.json", json.dump());
+}
+
+/// The line an example prints on stdout once every output is written: "<program>: wrote
+/// summary.json, <files>, <n> frames (frames.pvd) and <k> checkpoints (checkpoints/) in <out>".
+[[nodiscard]] inline std::string outputs_line(const RunOptions& options, const RunReport& report,
+                                              std::initializer_list<std::string_view> files) {
+  std::vector<std::string> items = {"summary.json"};
+  for (const std::string_view file : files) items.emplace_back(file);
+  const auto counted = [](std::size_t n, const char* one, const char* many, const char* where) {
+    return std::to_string(n) + (n == 1 ? one : many) + where;
+  };
+  if (report.frames_written > 0)
+    items.push_back(counted(report.frames_written, " frame", " frames", " (frames.pvd)"));
+  if (report.checkpoints_written > 0) {
+    items.push_back(
+        counted(report.checkpoints_written, " checkpoint", " checkpoints", " (checkpoints/)"));
+  }
+  std::string text = (options.program.empty() ? "run" : options.program) + ": wrote ";
+  for (std::size_t k = 0; k < items.size(); ++k) {
+    text += (k == 0 ? "" : k + 1 == items.size() ? " and " : ", ") + items[k];
+  }
+  return text + " in " + options.out.string();
+}
+
+/// Prints outputs_line() on stdout unless options.quiet.
+inline void print_outputs(const RunOptions& options, const RunReport& report,
+                          std::initializer_list<std::string_view> files) {
+  if (options.quiet) return;
+  std::printf("%s\n", outputs_line(options, report, files).c_str());
+  std::fflush(stdout);
 }
 
 }  // namespace silt::app
