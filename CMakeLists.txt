@@ -9,6 +9,7 @@ option(SILT_USE_OPENMP "Parallelise particle and pair loops with OpenMP when it 
 option(SILT_BUILD_TESTS "Build the test suite (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
 option(SILT_BUILD_EXAMPLES "Build the example programs (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
 option(SILT_BUILD_BENCHMARKS "Build the Google Benchmark programs (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
+option(SILT_USE_ZLIB "Let silt's own programs write zlib-compressed frames when zlib is found" ON)
 option(SILT_WARNINGS_AS_ERRORS "Treat warnings in silt's own tests, examples and benchmarks as errors" OFF)
 # As Eigen's EIGEN_BUILD_CMAKE_PACKAGE: a project that vendors silt (add_subdirectory) installs
 # nothing of it unless it asks.
@@ -64,9 +65,29 @@ function(silt_project_options target)
   endif()
 endfunction()
 
+# zlib-compressed frames (io/vtk.hpp, VtkEncoding::zlib) for silt's own programs: silt_frames
+# carries SILT_WITH_ZLIB and zlib (Debian's zlib1g-dev) when found. It is never part of silt::silt,
+# whose headers need only Eigen.
+set(SILT_WITH_ZLIB OFF)
+if(SILT_BUILD_TESTS OR SILT_BUILD_EXAMPLES)
+  add_library(silt_frames INTERFACE)
+  if(SILT_USE_ZLIB)
+    find_package(ZLIB)
+    if(ZLIB_FOUND)
+      target_compile_definitions(silt_frames INTERFACE SILT_WITH_ZLIB=1)
+      target_link_libraries(silt_frames INTERFACE ZLIB::ZLIB)
+      set(SILT_WITH_ZLIB ON)
+    endif()
+  endif()
+endif()
+
 if(SILT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  # The tests that write or read every frame encoding.
+  foreach(target IN ITEMS silt_test_io_vtk silt_test_app_run)
+    target_link_libraries(${target} PRIVATE silt_frames)
+  endforeach()
 endif()
 if(SILT_BUILD_EXAMPLES)
   add_subdirectory(examples)

@@ -4,7 +4,7 @@ foreach(dir IN LISTS silt_example_dirs)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/main.cpp)
     get_filename_component(name ${dir} NAME)
     add_executable(${name} ${dir}/main.cpp)
-    target_link_libraries(${name} PRIVATE silt::silt)
+    target_link_libraries(${name} PRIVATE silt::silt silt_frames)
     target_compile_definitions(${name} PRIVATE SILT_DATA_DIR="${SILT_DATA_DIR}")
     silt_project_options(${name})
   endif()
@@ -25,6 +25,33 @@ if(SILT_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=restart
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/restart_water_dam_break -DCHECKPOINT_EVERY=0.01
       "-DARGS=--dx;0.05;--t-end;0.03;--frames-every;0;--threads;2" -P ${check})
+  # Frames in every encoding, read back by VTK 9 (tests/io/read_frames.py; skipped without
+  # Debian's python3-vtk9, which scripts/lib/deps.sh installs for the test command).
+  set(silt_frame_encodings raw base64)
+  if(SILT_WITH_ZLIB)
+    list(APPEND silt_frame_encodings zlib)
+  endif()
+  set(silt_frame_runs "")
+  foreach(encoding IN LISTS silt_frame_encodings)
+    set(run ${CMAKE_CURRENT_BINARY_DIR}/frames_${encoding})
+    list(APPEND silt_frame_runs ${run})
+    add_test(NAME example.water_dam_break.frames_${encoding}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=smoke -DOUT=${run}
+        "-DARGS=--dx;0.05;--t-end;0.02;--frames-every;0.01;--threads;1;--frame-encoding;${encoding}"
+        "-DFILES=frames.pvd;frames/frame_000002.vtu" -P ${check})
+    set_tests_properties(example.water_dam_break.frames_${encoding} PROPERTIES
+      FIXTURES_SETUP silt_frames_${encoding})
+  endforeach()
+  list(TRANSFORM silt_frame_encodings PREPEND silt_frames_ OUTPUT_VARIABLE silt_frame_fixtures)
+  if(EXISTS /usr/bin/python3)
+    add_test(NAME example.water_dam_break.frames_read_by_vtk9
+      COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/io/read_frames.py ${silt_frame_runs})
+  else()
+    add_test(NAME example.water_dam_break.frames_read_by_vtk9
+      COMMAND sh -c "echo 'SKIPPED: no /usr/bin/python3'; exit 4")
+  endif()
+  set_tests_properties(example.water_dam_break.frames_read_by_vtk9 PROPERTIES
+    SKIP_RETURN_CODE 4 FIXTURES_REQUIRED "${silt_frame_fixtures}")
   add_test(NAME example.01_compose_a_solver.smoke
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:01_compose_a_solver> -DMODE=smoke
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_01 "-DARGS=--dx;0.05;--t-end;0.02"

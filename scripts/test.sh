@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # SPDX-License-Identifier: MIT
-# The test command (also what CI runs): installs missing Debian build dependencies (as root),
-# configures a Release build with warnings as errors, builds the tests, examples and benchmarks,
-# and runs ctest. Exits with ctest's status. Works from any current folder.
+# The test command (also what CI runs): installs missing Debian build and test dependencies (as
+# root; python3-vtk9 for the VTK reader test), configures a Release build with warnings as
+# errors, builds the tests, examples and benchmarks, and runs ctest. Exits with ctest's status.
+# Works from any current folder.
 #
 # Usage: bash scripts/test.sh
 # Environment: SILT_BUILD_DIR   build folder, relative to the repository root (default: build)
@@ -19,6 +20,7 @@ build_dir="${SILT_BUILD_DIR:-build}"
 jobs="${SILT_JOBS:-$(nproc)}"
 test_timeout="${SILT_TEST_TIMEOUT:-600}"
 
+silt_deps+=("${silt_test_deps[@]}")
 silt_ensure_deps
 
 silt_phase "Configuring (Release, warnings as errors) in $build_dir"

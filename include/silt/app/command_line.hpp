@@ -19,6 +19,7 @@
 #include <functional>
 #include <limits>
 #include <silt/io/number_text.hpp>
+#include <silt/io/vtk.hpp>
 #include <silt/version.hpp>
 #include <silt/viscous_stage/explicit.hpp>
 #include <silt/viscous_stage/implicit.hpp>
@@ -49,6 +50,8 @@ struct RunOptions {
   std::filesystem::path out = "out";  ///< --out <dir>: output folder (non-empty)
   int threads = default_thread_count();  ///< --threads <n>: OpenMP threads (>= 1)
   double frames_every = 0.0;  ///< --frames-every <s>: simulated time between frames (0 = none)
+  /// --frame-encoding raw|base64|zlib: how frames store their arrays (zlib with SILT_WITH_ZLIB)
+  io::VtkEncoding frame_encoding = io::VtkEncoding::appended_raw;
   bool quiet = false;  ///< --quiet: no banner or done line on stdout, no progress on stderr
   double checkpoint_every = 0.0;    ///< --checkpoint-every <s>: simulated time between checkpoints
   std::filesystem::path restart{};  ///< --restart <file>: resume from this checkpoint (empty: none)
@@ -223,6 +226,28 @@ inline CommandLine::CommandLine(std::string program, std::string description, Ru
   add_option("--threads", run_.threads, "OpenMP threads", 1, INT_MAX);
   add_option("--frames-every", run_.frames_every,
              "simulated time between ParaView frames [s], 0 for none", Range::at_least(0));
+  std::string encodings, encoding_default;
+  for (const auto& [name, encoding] : io::vtk_encoding_names) {
+    if (!io::vtk_encoding_available(encoding)) continue;
+    encodings += (encodings.empty() ? "" : "|") + std::string(name);
+    if (encoding == run_.frame_encoding) encoding_default = name;
+  }
+  if (encoding_default.empty())
+    throw std::invalid_argument("CommandLine: default of --frame-encoding is not available");
+  add({"--frame-encoding", "<" + encodings + ">",
+       "how frames store their arrays: raw (appended binary), base64 (inline text)" +
+           std::string(io::vtk_encoding_available(io::VtkEncoding::zlib)
+                           ? " or zlib (appended, compressed: smaller, slower to write)"
+                           : ""),
+       encoding_default, [this, encodings](std::string_view value) {
+         for (const auto& [name, encoding] : io::vtk_encoding_names) {
+           if (name == value && io::vtk_encoding_available(encoding)) {
+             run_.frame_encoding = encoding;
+             return;
+           }
+         }
+         fail("--frame-encoding", "'" + std::string(value) + "' is not one of " + encodings);
+       }});
   add_flag("--quiet", run_.quiet, "no banner or done line on stdout, no progress on stderr");
   add_option("--checkpoint-every", run_.checkpoint_every,
              "simulated time between checkpoints under <out>/checkpoints/ [s], 0 for none",
@@ -235,7 +260,7 @@ inline CommandLine::CommandLine(std::string program, std::string description, Ru
   options_[0].value_name = "<m>";  // --dx
   options_[1].value_name = "<s>";  // --t-end
   options_[4].value_name = "<s>";  // --frames-every
-  options_[6].value_name = "<s>";  // --checkpoint-every
+  options_[7].value_name = "<s>";  // --checkpoint-every
 }
 
 inline void CommandLine::add_option(std::string flag, double& target, std::string help,

@@ -94,7 +94,7 @@ RunReport run(Solver& solver, const RunOptions& options, AfterStep&& after_step)
     std::fflush(stdout);
   }
   std::filesystem::create_directories(options.out);
-  io::VtkSeries frames(options.out);
+  io::VtkSeries frames(options.out, options.frame_encoding);
   Cadence frame_cadence{options.frames_every, solver.time()};
   auto maybe_frame = [&] {
     if (frame_cadence.due(solver.time())) frames.write(solver.time(), io::particle_frame(solver));

@@ -1,15 +1,25 @@
 // SPDX-License-Identifier: MIT
 /// @file
-/// ParaView output: particle frames as VTK XML UnstructuredGrid files (.vtu) with inline base64
-/// binary arrays, and a time series as a ParaView collection (.pvd) listing the frames.
+/// ParaView output: particle frames as VTK XML UnstructuredGrid files (.vtu), and a time series
+/// as a ParaView collection (.pvd) listing the frames.
 ///
-/// Layout follows the VTK XML file format (version 1.0, header_type UInt64): each binary
-/// DataArray holds base64 of one stream made of a UInt64 byte count followed by the raw values in
-/// host byte order (header and values encoded together, as VTK does for uncompressed data). Each
-/// particle is one VTK_VERTEX cell, so ParaView draws the points directly.
+/// Layout follows the VTK XML file format (version 1.0, header_type UInt64). Each array is one
+/// binary block, stored in one of three ways (VtkEncoding):
+///  - appended_raw (the default): every DataArray names an offset into one
+///    `<AppendedData encoding="raw">` section after the XML, which holds each block as a UInt64
+///    byte count and the values in host byte order, back to back;
+///  - inline_base64: each DataArray holds its block (byte count and values) as base64 text;
+///  - zlib: appended, each block zlib-compressed in 32 KiB pieces behind VTK's compression
+///    header (piece count, piece size, size of the last partial piece, compressed sizes; all
+///    UInt64), with compressor="vtkZLibDataCompressor". Only where SILT_WITH_ZLIB is defined
+///    (the examples' CMake option SILT_USE_ZLIB): the headers need zlib for nothing else.
+/// Raw is about 25% smaller than base64 and needs no decoding; zlib is smaller still but costs
+/// time to write (docs/validation.md's frame sizes). Each particle is one VTK_VERTEX cell, so
+/// ParaView draws the points directly.
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <bit>
 #include <charconv>
 #include <cmath>
@@ -30,7 +40,34 @@
 #include "silt/io/atomic_file.hpp"
 #include "silt/io/detail/base64.hpp"
 
+#ifdef SILT_WITH_ZLIB
+#include <zlib.h>
+#endif
+
 namespace silt::io {
+
+/// How a frame stores its arrays (see the file comment).
+enum class VtkEncoding {
+  appended_raw,   ///< one raw appended section: the default
+  inline_base64,  ///< base64 text inside each DataArray
+  zlib,           ///< appended, zlib-compressed (only with SILT_WITH_ZLIB)
+};
+
+/// Whether this build can write `encoding` (zlib needs SILT_WITH_ZLIB).
+[[nodiscard]] constexpr bool vtk_encoding_available(VtkEncoding encoding) {
+#ifdef SILT_WITH_ZLIB
+  (void)encoding;
+  return true;
+#else
+  return encoding != VtkEncoding::zlib;
+#endif
+}
+
+/// The encodings by the names of the examples' --frame-encoding: raw, base64, zlib.
+inline constexpr std::pair<std::string_view, VtkEncoding> vtk_encoding_names[] = {
+    {"raw", VtkEncoding::appended_raw},
+    {"base64", VtkEncoding::inline_base64},
+    {"zlib", VtkEncoding::zlib}};
 
 namespace detail {
 
@@ -76,6 +113,42 @@ inline void append_xml_escaped(std::string& out, std::string_view text) {
         out += c;
     }
   }
+}
+
+/// Appends the bytes of a UInt64 in host byte order.
+inline void append_uint64(std::string& out, std::uint64_t value) {
+  char bytes[sizeof value];
+  std::memcpy(bytes, &value, sizeof value);
+  out.append(bytes, sizeof value);
+}
+
+/// Appends the zlib form of a block's values (without their byte count): VTK's compression
+/// header, then the pieces, each compressed on its own.
+inline void append_zlib_block(std::string& out, std::span<const std::uint8_t> values) {
+#ifdef SILT_WITH_ZLIB
+  constexpr std::size_t piece = 32768;  // VTK's default block size
+  const std::size_t pieces = (values.size() + piece - 1) / piece;
+  std::vector<std::vector<std::uint8_t>> compressed(pieces);
+  for (std::size_t k = 0; k < pieces; ++k) {
+    const std::size_t begin = k * piece;
+    const auto length = static_cast<uLong>(std::min(piece, values.size() - begin));
+    uLongf size = compressBound(length);
+    compressed[k].resize(size);
+    if (compress2(compressed[k].data(), &size, values.data() + begin, length,
+                  Z_DEFAULT_COMPRESSION) != Z_OK)
+      throw std::runtime_error("VtuFrame: zlib compression failed");
+    compressed[k].resize(size);
+  }
+  append_uint64(out, pieces);
+  append_uint64(out, piece);
+  append_uint64(out, values.size() % piece);  // 0: the last piece is full
+  for (const auto& c : compressed) append_uint64(out, c.size());
+  for (const auto& c : compressed) out.append(reinterpret_cast<const char*>(c.data()), c.size());
+#else
+  (void)out;
+  (void)values;
+  throw std::invalid_argument("VtuFrame: zlib frames need a build with SILT_WITH_ZLIB");
+#endif
 }
 
 /// The VTK binary stream (a UInt64 byte count, then the values in host byte order) of count
@@ -165,8 +238,12 @@ class VtuFrame {
   /// Number of particles (points, and cells).
   [[nodiscard]] std::size_t point_count() const { return point_count_; }
 
-  /// The whole .vtu file.
-  [[nodiscard]] std::string xml() const {
+  /// The whole .vtu file in the given encoding (binary data follows the XML unless
+  /// inline_base64). Throws std::invalid_argument for an encoding the build lacks
+  /// (vtk_encoding_available).
+  [[nodiscard]] std::string xml(VtkEncoding encoding = VtkEncoding::appended_raw) const {
+    if (!vtk_encoding_available(encoding))
+      throw std::invalid_argument("VtuFrame: zlib frames need a build with SILT_WITH_ZLIB");
     const std::size_t n = point_count_;
     const Array connectivity{
         "connectivity", "Int64", 1,
@@ -185,17 +262,28 @@ class VtuFrame {
     out +=
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"";
     out += std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
-    out += "\" header_type=\"UInt64\">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"";
+    out += "\" header_type=\"UInt64\"";
+    if (encoding == VtkEncoding::zlib) out += " compressor=\"vtkZLibDataCompressor\"";
+    out += ">\n  <UnstructuredGrid>\n    <Piece NumberOfPoints=\"";
     out += std::to_string(n) + "\" NumberOfCells=\"" + std::to_string(n) + "\">\n";
+    // Appended encodings: the blocks in the order of their DataArrays, each at its offset.
+    std::string appended;
+    const auto add = [&](const Array& array) { append_array(out, array, encoding, appended); };
     out += "      <PointData>\n";
-    for (const Array& field : fields_) append_array(out, field);
+    for (const Array& field : fields_) add(field);
     out += "      </PointData>\n      <Points>\n";
-    append_array(out, points_);
+    add(points_);
     out += "      </Points>\n      <Cells>\n";
-    append_array(out, connectivity);
-    append_array(out, offsets);
-    append_array(out, types);
-    out += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+    add(connectivity);
+    add(offsets);
+    add(types);
+    out += "      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n";
+    if (encoding != VtkEncoding::inline_base64) {
+      out += "  <AppendedData encoding=\"raw\">\n   _";
+      out += appended;
+      out += "\n  </AppendedData>\n";
+    }
+    out += "</VTKFile>\n";
     return out;
   }
 
@@ -226,16 +314,30 @@ class VtuFrame {
     }
   }
   static std::size_t encoded_size(const Array& array) { return (array.bytes.size() + 2) / 3 * 4; }
-  static void append_array(std::string& out, const Array& array) {
+  /// Appends the DataArray element of array to out: with its data as base64 (inline_base64),
+  /// or naming the offset in `appended` at which its block is added.
+  static void append_array(std::string& out, const Array& array, VtkEncoding encoding,
+                           std::string& appended) {
     out += "        <DataArray type=\"";
     out += array.type;
     out += "\" Name=\"";
     detail::append_xml_escaped(out, array.name);
-    out +=
-        "\" NumberOfComponents=\"" + std::to_string(array.components) + "\" format=\"binary\">\n";
-    out += "          ";
-    detail::base64_encode_append(out, array.bytes);
-    out += "\n        </DataArray>\n";
+    out += "\" NumberOfComponents=\"" + std::to_string(array.components);
+    switch (encoding) {
+      case VtkEncoding::inline_base64:
+        out += "\" format=\"binary\">\n          ";
+        detail::base64_encode_append(out, array.bytes);
+        out += "\n        </DataArray>\n";
+        return;
+      case VtkEncoding::appended_raw:
+        out += "\" format=\"appended\" offset=\"" + std::to_string(appended.size()) + "\"/>\n";
+        appended.append(reinterpret_cast<const char*>(array.bytes.data()), array.bytes.size());
+        return;
+      case VtkEncoding::zlib:
+        out += "\" format=\"appended\" offset=\"" + std::to_string(appended.size()) + "\"/>\n";
+        detail::append_zlib_block(appended, std::span(array.bytes).subspan(sizeof(std::uint64_t)));
+        return;
+    }
   }
 
   std::size_t point_count_ = 0;
@@ -246,15 +348,21 @@ class VtuFrame {
 /// A time series for ParaView: <out_dir>/frames.pvd listing <out_dir>/frames/frame_NNNNNN.vtu.
 class VtkSeries {
  public:
-  /// A series written under out_dir; the folders are created on the first write.
-  explicit VtkSeries(std::filesystem::path out_dir) : out_dir_(std::move(out_dir)) {}
+  /// A series written under out_dir in the given encoding; the folders are created on the
+  /// first write. Throws std::invalid_argument for an encoding the build lacks.
+  explicit VtkSeries(std::filesystem::path out_dir,
+                     VtkEncoding encoding = VtkEncoding::appended_raw)
+      : out_dir_(std::move(out_dir)), encoding_(encoding) {
+    if (!vtk_encoding_available(encoding))
+      throw std::invalid_argument("VtkSeries: zlib frames need a build with SILT_WITH_ZLIB");
+  }
 
   /// Writes the next frame atomically, then rewrites frames.pvd (atomically) to list every
   /// frame written so far; ParaView can open the series while the run goes on.
   void write(double time, const VtuFrame& frame) {
     if (!std::isfinite(time)) throw std::invalid_argument("VtkSeries: time must be finite");
     if (times_.empty()) std::filesystem::create_directories(out_dir_ / "frames");
-    write_file_atomically(out_dir_ / frame_path(times_.size()), frame.xml());
+    write_file_atomically(out_dir_ / frame_path(times_.size()), frame.xml(encoding_));
     times_.push_back(time);
     std::string pvd =
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"";
@@ -285,6 +393,7 @@ class VtkSeries {
 
  private:
   std::filesystem::path out_dir_;
+  VtkEncoding encoding_;
   std::vector<double> times_;
 };
 
