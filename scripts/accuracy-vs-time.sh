@@ -117,10 +117,10 @@ silt_phase "Step cost of the optional policies (bench/accuracy_cost policies)"
 "$build_dir/bench/accuracy_cost" policies "${quick_flag[@]}" | tee "$data_dir/policy_cost.csv"
 
 silt_phase "Collecting $data_dir/accuracy_vs_time.csv and granular_collapse.csv"
-"$python" - "$raw" "$data_dir" "$sc_summary" "$out_dir/pareto.dat" <<'EOF'
+"$python" - "$raw" "$data_dir" "$sc_summary" <<'EOF'
 import csv, json, sys
 
-raw, data_dir, sc_summary, pareto_path = sys.argv[1:5]
+raw, data_dir, sc_summary = sys.argv[1:4]
 rows = list(csv.DictReader(open(f"{raw}/analytic.csv")))
 
 # granular_collapse: error = |runout - reference| / reference, the reference being the finest
@@ -178,18 +178,14 @@ with open(f"{data_dir}/accuracy_vs_time.csv", "w", newline="") as f:
     w = csv.DictWriter(f, fieldnames=columns, extrasaction="ignore")
     w.writeheader()
     w.writerows(rows)
-# For the figure: each case's front sorted by wall time, one gnuplot data block per case.
-cases = ["poiseuille", "bingham_poiseuille", "bed_at_rest", "granular_collapse"]
-with open(pareto_path, "w") as f:
-    for case in cases:
-        front = sorted((float(r["wall_s"]), float(r["error"])) for r in rows
-                       if r["case"] == case and r["pareto"])
-        f.write(f"# {case}\n" + "".join(f"{t},{e}\n" for t, e in front) + "\n\n")
 print(f"{len(rows)} runs; granular reference runout {reference} m")
 EOF
 
 silt_phase "Plotting $figure_dir/accuracy_vs_time.png"
-gnuplot -e "csv='$data_dir/accuracy_vs_time.csv'" -e "pareto='$out_dir/pareto.dat'" \
+# The Pareto fronts and the label positions, from the CSV alone (so that the figure can be
+# redrawn from docs/data without the runs).
+"$python" scripts/accuracy_figure_data.py "$data_dir/accuracy_vs_time.csv" "$out_dir"
+gnuplot -e "csv='$data_dir/accuracy_vs_time.csv'" -e "figure_data='$out_dir'" \
   -e "output='$figure_dir/accuracy_vs_time.png'" scripts/plot_accuracy_vs_time.gp
 
 for line in "${skipped[@]+"${skipped[@]}"}"; do

@@ -2,16 +2,19 @@
 # SPDX-License-Identifier: MIT
 # The full-resolution comparisons of docs/validation.md: installs missing Debian build
 # dependencies, gnuplot and python3 (as root), configures a Release build with warnings as
-# errors, builds the three benchmark examples and score_profiles, runs every case of
-# validation.md's granular-collapse, movable-bed and submerged-collapse tables, and writes
-#   <out>/validation_tables.md  the three tables, every number from the runs' summary.json
-#                               and, for the movable bed, from score_profiles (R_x, Eq. 35)
+# errors, builds the four benchmark examples and score_profiles, runs every case of
+# validation.md's water dam break, granular-collapse, movable-bed and submerged-collapse tables,
+# and writes
+#   <out>/validation_tables.md  the four tables, every number from the runs' summary.json and
+#                               front.csv, for the movable bed from score_profiles (R_x, Eq. 35)
 #   <out>/<run>/                each run's outputs (summary.json, profiles.csv, front.csv, ...)
-#   <figures>/granular_collapse_front.png, movable_bed_t{0.25,0.5,0.75,1}.png,
-#   movable_bed_front.png, submerged_collapse_{profiles,front,pore_pressure}.png
-# The page's text is written by hand from these. About 52 minutes on 2 threads of an idle
+#   <figures>/water_dam_break_front.png, granular_collapse_front.png,
+#   movable_bed_t{0.25,0.5,0.75,1}.png, movable_bed_front.png,
+#   submerged_collapse_{profiles,front,pore_pressure}.png
+# The page's text is written by hand from these. About 53 minutes on 2 threads of an idle
 # 2-core machine (granular l0/100 about 10 min, the dx = 0.005 m movable bed about 16 min,
-# the 2 mm submerged collapse about 7 min). Works from any current folder.
+# the 2 mm submerged collapse about 7 min, the water dam break at L/50 half a minute). Works
+# from any current folder.
 #
 # Usage: bash scripts/validation.sh [--quick]
 #   --quick  every run coarse and short (a smoke check of the whole chain, about a minute after
@@ -22,6 +25,8 @@
 #              SILT_THREADS    OpenMP threads of each run (default: 2); the results do not
 #                              depend on it, the wall times do
 #              SILT_OUT_DIR    outputs (default: out/validation)
+#              SILT_DATA_DIR   the measured data (default: ../shared/data beside the repository,
+#                              as CMake's SILT_DATA_DIR)
 set -euo pipefail
 
 repo_root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -42,6 +47,7 @@ if ((quick)); then
 else
   figure_dir="$repo_root/docs/figures"
 fi
+data_dir="${SILT_DATA_DIR:-$repo_root/../shared/data}"
 python=/usr/bin/python3
 start=$(date +%s)
 
@@ -52,18 +58,20 @@ silt_phase "Configuring (Release, warnings as errors) in $build_dir"
 cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DSILT_WARNINGS_AS_ERRORS=ON \
   -DSILT_BUILD_EXAMPLES=ON -DSILT_BUILD_BENCHMARKS=OFF -DSILT_BUILD_TESTS=OFF
 silt_phase "Building the examples with $jobs jobs"
-cmake --build "$build_dir" -j "$jobs" --target granular_collapse movable_bed_dam_break \
-  submerged_collapse score_profiles
+cmake --build "$build_dir" -j "$jobs" --target water_dam_break granular_collapse \
+  movable_bed_dam_break submerged_collapse score_profiles
 mkdir -p "$out_dir" "$figure_dir"
 # OpenMP's default wait policy: OMP_WAIT_POLICY=passive costs about 8 x the time on 2 threads at
 # these particle counts (121 s against 15 s for the granular collapse at l0/25).
 
 # Resolutions and end times; --quick shrinks every run.
 if ((quick)); then
+  wdb_dx=(0.1 0.05) wdb_short=(--t-end 0.3)
   gc_dx=(0.0053 0.00265 0.00265) gc_short=(--t-end 0.05)
   mb_dx=0.05 mb_fine_dx=0.025 mb_t=0.3 mb_fine_t=0.3 mb_explicit_t=0.3
   sc_dx=(0.006 0.008 0.01) sc_short=(--t-end 0.7)
 else
+  wdb_dx=(0.04 0.02) wdb_short=()
   gc_dx=(0.00212 0.00106 0.00053) gc_short=()
   mb_dx=0.01 mb_fine_dx=0.005 mb_t=1.1 mb_fine_t=0.5 mb_explicit_t=1
   sc_dx=(0.002 0.003 0.004) sc_short=()
@@ -77,6 +85,10 @@ run() {
   "$build_dir/examples/$example" --threads "$threads" --frames-every 0 --quiet \
     --out "$out_dir/$name" "$@"
 }
+
+# Water dam break (Koshizuka & Oka 1996), L = 1 m: L/25 and the default L/50.
+run wdb_L25 water_dam_break --dx "${wdb_dx[0]}" "${wdb_short[@]}"
+run wdb_L50 water_dam_break --dx "${wdb_dx[1]}" "${wdb_short[@]}"
 
 # Granular collapse (Lajeunesse et al. 2005): three resolutions, and the gate's share.
 run gc_l0_25 granular_collapse --dx "${gc_dx[0]}" "${gc_short[@]}"
@@ -121,15 +133,47 @@ for name in mb_fourtakas mb_explicit_200 mb_terzaghi_fine; do
 done
 
 silt_phase "Writing $out_dir/validation_tables.md"
-"$python" - "$out_dir" "$threads" <<'EOF'
-import csv, json, sys
+"$python" - "$out_dir" "$threads" "$data_dir" <<'EOF'
+import csv, json, math, sys
 
-out, threads = sys.argv[1], sys.argv[2]
+out, threads, data = sys.argv[1], sys.argv[2], sys.argv[3]
 def summary(name):
     return json.load(open(f"{out}/{name}/summary.json"))
 def g(x, digits=3):
     return "-" if x is None else f"{x:.{digits}g}"
 lines = [f"Measured by scripts/validation.sh, {threads} thread(s) per run.", ""]
+
+# Water dam break: Z = front / L against the measurements at their T = t sqrt(2 g / L) <= 3,
+# the model's Z interpolated linearly between front.csv's rows (every 0.005 s; the test,
+# tests/examples/water_dam_break.test.cpp, interpolates between steps instead).
+def rows(path, delimiter):
+    with open(path) as f:
+        next(f)
+        return [tuple(map(float, line.split(delimiter)[:2])) for line in f if line.strip()]
+measured = rows(f"{data}/koshizuka_oka1996/front.tsv", "\t")  # L = 1 m
+lines += ["## Water dam break (against ../shared/data/koshizuka_oka1996)", "",
+          "| run | dx | particles | steps | wall s | worst relative error in Z, T <= 3 | where (T) |",
+          "|---|---|---:|---:|---:|---:|---:|"]
+for name in ["wdb_L25", "wdb_L50"]:
+    s = summary(name)
+    L = s["column_width_m"]
+    model = rows(f"{out}/{name}/front.csv", ",")
+    worst, where = None, None
+    for t_data, front_data in measured:
+        T = t_data * math.sqrt(2 * 9.81 / 1.0)
+        t = T / math.sqrt(2 * 9.81 / L)
+        if T > 3 or t > model[-1][0]:
+            continue
+        k = next(i for i in range(1, len(model)) if model[i][0] >= t)
+        (t0, x0), (t1, x1) = model[k - 1], model[k]
+        z = (x0 + (x1 - x0) * (t - t0) / (t1 - t0)) / L
+        error = abs(z - front_data / 1.0) / (front_data / 1.0)
+        if worst is None or error > worst:
+            worst, where = error, T
+    lines.append(f'| {name} | L/{round(L / s["dx"])} | {s["particles"]} | {s["steps"]} | '
+                 f'{s["wall_seconds"]:.3g} | {"-" if worst is None else f"{worst:.1%}"} | '
+                 f'{"-" if where is None else f"{where:.2f}"} |')
+lines.append("")
 
 lines += ["## Granular collapse", "",
           "| run | dx | particles | steps | wall s | runout L | (L - l0)/l0 | stops (s) | final max height |",
@@ -185,8 +229,17 @@ print("\n".join(lines))
 EOF
 
 silt_phase "Plotting into $figure_dir"
+# Martin & Moyce's T = t sqrt(2 g / L) and Z = front / L, L = 1 m (the runs' and the data's).
+gnuplot -e "files='$out_dir/wdb_L25/front.csv $out_dir/wdb_L50/front.csv'" \
+  -e "titles='SPH,\ L/25 SPH,\ L/50'" -e "out='$figure_dir/water_dam_break_front.png'" \
+  -e "plot_title='Water dam break: surge front against Koshizuka & Oka (1996), L = 1 m'" \
+  -e "measured='$data_dir/koshizuka_oka1996/front.tsv'" \
+  -e "measured_title='experiment (Koshizuka & Oka 1996)'" -e "xscale=sqrt(2*9.81/1.0)" \
+  -e "xlabel='T = t sqrt(2 g / L)'" -e "ylabel='Z = front / L'" -e "xmax=3.6" \
+  scripts/plot_fronts.gp
 gnuplot -e "files='$out_dir/gc_l0_25/front.csv $out_dir/gc_l0_50/front.csv $out_dir/gc_l0_100/front.csv'" \
   -e "titles='l0/25 l0/50 l0/100'" -e "out='$figure_dir/granular_collapse_front.png'" \
+  -e "plot_title='Dry granular collapse (Lajeunesse et al. 2005), a = 0.6: front against time'" \
   -e "reference='0.053*(1 + 1.2*0.6) + 0*x'" -e "reference_title='law 1.2 a'" \
   scripts/plot_fronts.gp
 gnuplot -e "terzaghi='$out_dir/mb_terzaghi/profiles.csv'" \
@@ -196,8 +249,9 @@ gnuplot -e "terzaghi='$out_dir/mb_terzaghi/profiles.csv'" \
 gnuplot -e "files='$out_dir/mb_terzaghi/front.csv $out_dir/mb_fourtakas/front.csv $out_dir/mb_explicit_200/front.csv'" \
   -e "titles='Terzaghi Fourtakas-Rogers explicit\ 200\ Pa\ s'" \
   -e "out='$figure_dir/movable_bed_front.png'" -e "reference='3 + 2*sqrt(9.81*0.35)*x'" \
+  -e "plot_title='Dam break on a movable bed (Spinewine 2005): water front, dx = $mb_dx m'" \
   -e "reference_title='Ritter (1892)'" -e "xmax=$mb_t" scripts/plot_fronts.gp
 gnuplot -e "run='$out_dir/sc_2mm'" -e "coarse='$out_dir/sc_4mm'" -e "figures='$figure_dir'" \
-  scripts/plot_submerged_collapse.gp
+  -e "data='$data_dir/rondon2011'" scripts/plot_submerged_collapse.gp
 
 silt_phase "Validation done in $(($(date +%s) - start)) s: $out_dir/validation_tables.md, $figure_dir"
