@@ -12,9 +12,23 @@ endforeach()
 
 # Command-line behaviour of the examples (run with the tests).
 if(SILT_BUILD_TESTS)
+  # Splits a test case "first|second|third|argument|argument..." into case_first, case_second,
+  # case_third and case_args (the rest, a ;-list) in the caller's scope.
+  function(silt_split_case text)
+    string(REPLACE "|" ";" fields "${text}")
+    list(GET fields 0 first)
+    list(GET fields 1 second)
+    list(GET fields 2 third)
+    list(SUBLIST fields 3 -1 args)
+    set(case_first "${first}" PARENT_SCOPE)
+    set(case_second "${second}" PARENT_SCOPE)
+    set(case_third "${third}" PARENT_SCOPE)
+    set(case_args "${args}" PARENT_SCOPE)
+  endfunction()
   set(silt_summary_keys case silt_version particles steps steps_this_run dx threads
       simulated_seconds wall_seconds particle_steps_per_second)
   set(check ${PROJECT_SOURCE_DIR}/tests/examples/check_example.cmake)
+  set(check_command ${PROJECT_SOURCE_DIR}/tests/examples/check_command.cmake)
   add_test(NAME example.water_dam_break.smoke
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=smoke
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_water_dam_break
@@ -76,19 +90,15 @@ if(SILT_BUILD_TESTS)
     "granular_collapse|dx_too_coarse|dx = 0.03 m is invalid: at most min\\(l0, h0\\) / 4 = 0.00795 m|--dx|0.03"
     "submerged_collapse|dx_too_coarse|dx = 0.03 m is invalid: at most min\\(l0, h0\\) / 4 = 0.012 m|--dx|0.03")
   foreach(case IN LISTS silt_message_cases)
-    string(REPLACE "|" ";" case "${case}")
-    list(GET case 0 example)
-    list(GET case 1 name)
-    list(GET case 2 expect)
-    list(SUBLIST case 3 -1 args)
-    add_test(NAME "example.${example}.rejects_${name}"
-      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${example}> -DMODE=bad_flag
-        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_${example}_${name} "-DARGS=${args}"
-        "-DEXPECT=${expect}" -P ${check})
-    set_tests_properties("example.${example}.rejects_${name}" PROPERTIES TIMEOUT 20)
+    silt_split_case("${case}")
+    set(name example.${case_first}.rejects_${case_second})
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${case_first}> -DMODE=bad_flag
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_${case_first}_${case_second}
+        "-DARGS=${case_args}" "-DEXPECT=${case_third}" -P ${check})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 20)
   endforeach()
   # --help states each example's dx rule; --version names silt's version and exits 0.
-  set(check_command ${PROJECT_SOURCE_DIR}/tests/examples/check_command.cmake)
   foreach(case "water_dam_break|at most L / 4 = 0.25 m" "movable_bed_dam_break|must divide 0.05 m"
           "granular_collapse|at most min\\(l0, h0\\) / 4"
           "submerged_collapse|at most min\\(l0, h0\\) / 4")
@@ -174,7 +184,6 @@ if(SILT_BUILD_TESTS)
         -P ${check})
   endforeach()
   # score_profiles: exit code and output of one command.
-  set(check_score ${PROJECT_SOURCE_DIR}/tests/examples/check_command.cmake)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/measured_flat_bed.txt "x height\n1.0 0.1\n2.0, 0.1\n")
   set(mb_profiles ${mb_out}_terzaghi/profiles.csv)
   # name|exit code|output regex|arguments after --profiles <smoke profiles.csv>, |-separated.
@@ -183,7 +192,7 @@ if(SILT_BUILD_TESTS)
     "measured_flat_bed|0|^[0-9.e+-]+$|--time|0|--column|bed|--measured|${CMAKE_CURRENT_BINARY_DIR}/measured_flat_bed.txt"
     "rejects_missing_time|2|no profile at t|--time|0.3|--column|bed|--reference-profiles|${mb_profiles}"
     "rejects_bad_column|2|not one of bed|--time|0|--column|top|--reference-profiles|${mb_profiles}"
-    "rejects_malformed_measured|2|expected two numbers|--time|0|--column|bed|--measured|${check_score}"
+    "rejects_malformed_measured|2|expected two numbers|--time|0|--column|bed|--measured|${check_command}"
     "rejects_missing_file|2|cannot read|--time|0|--column|bed|--measured|/nonexistent/file.txt"
     "reads_flag_equals_value|0|^0$|--time=0.04|--column=bed|--reference-profiles=${mb_profiles}"
     "rejects_negative_time|2|--time: -1 is out of range \\(must be >= 0\\)|--time|-1|--column|bed|--reference-profiles|${mb_profiles}"
@@ -191,15 +200,12 @@ if(SILT_BUILD_TESTS)
     "rejects_missing_required|2|--time is required|--column|bed|--reference-profiles|${mb_profiles}"
     "rejects_both_references|2|exactly one of --measured and --reference-profiles|--time|0|--column|bed|--measured|${CMAKE_CURRENT_BINARY_DIR}/measured_flat_bed.txt|--reference-profiles|${mb_profiles}")
   foreach(case IN LISTS score_cases)
-    string(REPLACE "|" ";" case "${case}")
-    list(GET case 0 name)
-    list(GET case 1 code)
-    list(GET case 2 expect)
-    list(SUBLIST case 3 -1 args)
-    add_test(NAME example.score_profiles.${name}
-      COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:score_profiles>;--profiles;${mb_profiles};${args}"
-        -DCODE=${code} "-DEXPECT=${expect}" -P ${check_score})
-    set_tests_properties(example.score_profiles.${name} PROPERTIES
+    silt_split_case("${case}")
+    add_test(NAME example.score_profiles.${case_first}
+      COMMAND ${CMAKE_COMMAND}
+        "-DCMD=$<TARGET_FILE:score_profiles>;--profiles;${mb_profiles};${case_args}"
+        -DCODE=${case_second} "-DEXPECT=${case_third}" -P ${check_command})
+    set_tests_properties(example.score_profiles.${case_first} PROPERTIES
       FIXTURES_REQUIRED movable_bed_profiles)
   endforeach()
 endif()
