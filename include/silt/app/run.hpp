@@ -64,8 +64,9 @@ template <class Solver>
   std::string text = options.program.empty() ? "run" : options.program;
   text += ": ";
   if (!options.restart.empty()) {
-    text += "resuming " + options.restart.string() + " at t = " + io::number_text(solver.time()) +
-            " s (step " + std::to_string(solver.steps()) + "), ";
+    text += "resuming " + options.restart.string() +
+            " at t = " + io::number_text(solver.time(), 6) + " s (step " +
+            std::to_string(solver.steps()) + "), ";
   }
   text += std::to_string(solver.size()) + " particles (" + std::to_string(solver.fluid_count()) +
           " fluid), dx = " + io::number_text(options.dx) + " m, " +
