@@ -96,7 +96,7 @@ if(SILT_BUILD_TESTS)
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${case_first}> -DMODE=bad_flag
         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_${case_first}_${case_second}
         "-DARGS=${case_args}" "-DEXPECT=${case_third}" -P ${check})
-    set_tests_properties(${name} PROPERTIES TIMEOUT 20)
+    set_tests_properties(${name} PROPERTIES TIMEOUT 10)
   endforeach()
   # --help states each example's dx rule; --version names silt's version and exits 0.
   foreach(case "water_dam_break|at most L / 4 = 0.25 m" "movable_bed_dam_break|must divide 0.05 m"
