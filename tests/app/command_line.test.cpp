@@ -170,7 +170,7 @@ TEST_CASE("each mistake throws UsageError naming the flag, the value and the ran
   CHECK_THAT(usage_error({"--profile-times", "0.25,"}), Contains("--profile-times"));
 }
 
-TEST_CASE("--help and -h stop parsing and usage lists every flag") {
+TEST_CASE("help (--help, -h) stops parsing and usage lists every flag") {
   for (const char* help : {"--help", "-h"}) {
     Example example;
     CHECK_FALSE(parse(example.command_line, {"--dx", "0.5", help, "--bogus"}));
@@ -192,7 +192,7 @@ TEST_CASE("--help and -h stop parsing and usage lists every flag") {
   CHECK_THAT(usage, Catch::Matchers::Contains("[default: 0.5,1]"));
 }
 
-TEST_CASE("--version stops parsing and names the program and silt's version") {
+TEST_CASE("version (--version) stops parsing and names the program and silt's version") {
   Example example;
   CHECK_FALSE(parse(example.command_line, {"--bogus", "--version"}));
   CHECK(example.command_line.exit_text() == "dam_break (silt " SILT_VERSION_STRING ")\n");
