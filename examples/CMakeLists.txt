@@ -4,7 +4,7 @@ foreach(dir IN LISTS silt_example_dirs)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/main.cpp)
     get_filename_component(name ${dir} NAME)
     add_executable(${name} ${dir}/main.cpp)
-    target_link_libraries(${name} PRIVATE silt::silt)
+    target_link_libraries(${name} PRIVATE silt::silt silt_frames)
     target_compile_definitions(${name} PRIVATE SILT_DATA_DIR="${SILT_DATA_DIR}")
     silt_project_options(${name})
   endif()
@@ -12,9 +12,23 @@ endforeach()
 
 # Command-line behaviour of the examples (run with the tests).
 if(SILT_BUILD_TESTS)
-  set(silt_summary_keys case particles steps dx threads simulated_seconds wall_seconds
-      particle_steps_per_second)
+  # Splits a test case "first|second|third|argument|argument..." into case_first, case_second,
+  # case_third and case_args (the rest, a ;-list) in the caller's scope.
+  function(silt_split_case text)
+    string(REPLACE "|" ";" fields "${text}")
+    list(GET fields 0 first)
+    list(GET fields 1 second)
+    list(GET fields 2 third)
+    list(SUBLIST fields 3 -1 args)
+    set(case_first "${first}" PARENT_SCOPE)
+    set(case_second "${second}" PARENT_SCOPE)
+    set(case_third "${third}" PARENT_SCOPE)
+    set(case_args "${args}" PARENT_SCOPE)
+  endfunction()
+  set(silt_summary_keys case silt_version particles steps steps_this_run dx threads
+      simulated_seconds wall_seconds particle_steps_per_second)
   set(check ${PROJECT_SOURCE_DIR}/tests/examples/check_example.cmake)
+  set(check_command ${PROJECT_SOURCE_DIR}/tests/examples/check_command.cmake)
   add_test(NAME example.water_dam_break.smoke
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=smoke
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_water_dam_break
@@ -25,6 +39,33 @@ if(SILT_BUILD_TESTS)
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=restart
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/restart_water_dam_break -DCHECKPOINT_EVERY=0.01
       "-DARGS=--dx;0.05;--t-end;0.03;--frames-every;0;--threads;2" -P ${check})
+  # Frames in every encoding, read back by VTK 9 (tests/io/read_frames.py; skipped without
+  # Debian's python3-vtk9, which scripts/lib/deps.sh installs for the test command).
+  set(silt_frame_encodings raw base64)
+  if(SILT_WITH_ZLIB)
+    list(APPEND silt_frame_encodings zlib)
+  endif()
+  set(silt_frame_runs "")
+  foreach(encoding IN LISTS silt_frame_encodings)
+    set(run ${CMAKE_CURRENT_BINARY_DIR}/frames_${encoding})
+    list(APPEND silt_frame_runs ${run})
+    add_test(NAME example.water_dam_break.frames_${encoding}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=smoke -DOUT=${run}
+        "-DARGS=--dx;0.05;--t-end;0.02;--frames-every;0.01;--threads;1;--frame-encoding;${encoding}"
+        "-DFILES=frames.pvd;frames/frame_000002.vtu" -P ${check})
+    set_tests_properties(example.water_dam_break.frames_${encoding} PROPERTIES
+      FIXTURES_SETUP silt_frames_${encoding})
+  endforeach()
+  list(TRANSFORM silt_frame_encodings PREPEND silt_frames_ OUTPUT_VARIABLE silt_frame_fixtures)
+  if(EXISTS /usr/bin/python3)
+    add_test(NAME example.water_dam_break.frames_read_by_vtk9
+      COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/tests/io/read_frames.py ${silt_frame_runs})
+  else()
+    add_test(NAME example.water_dam_break.frames_read_by_vtk9
+      COMMAND sh -c "echo 'SKIPPED: no /usr/bin/python3'; exit 4")
+  endif()
+  set_tests_properties(example.water_dam_break.frames_read_by_vtk9 PROPERTIES
+    SKIP_RETURN_CODE 4 FIXTURES_REQUIRED "${silt_frame_fixtures}")
   add_test(NAME example.01_compose_a_solver.smoke
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:01_compose_a_solver> -DMODE=smoke
       -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_01 "-DARGS=--dx;0.05;--t-end;0.02"
@@ -40,6 +81,45 @@ if(SILT_BUILD_TESTS)
     add_test(NAME "example.water_dam_break.rejects${name}"
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=bad_flag
         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected "-DARGS=${bad}" -P ${check})
+  endforeach()
+  # Rejections whose one line must say more: name|regex of the message|arguments, |-separated.
+  set(silt_message_cases
+    "water_dam_break|repeated_flag|--dx: given twice, '0.04' then '0.05'|--dx|0.04|--dx|0.05"
+    "water_dam_break|dx_too_coarse|dx = 3 m is invalid: at most L / 4 = 0.25 m|--dx|3"
+    # An impossible spacing is refused before anything is allocated (TIMEOUT below).
+    "water_dam_break|impossible_dx|spacing 1e-09 m would bring the scene to 2e\\+18 particles, about .* GB|--dx|1e-9"
+    "movable_bed_dam_break|dx_not_a_divisor|^movable_bed_dam_break: dx = 0.04 m is invalid: must divide 0.05 m|--dx|0.04"
+    "movable_bed_dam_break|dx_not_a_divisor_of_the_depth|dx = 0.02 m is invalid: must divide 0.05 m|--dx|0.02"
+    "movable_bed_dam_break|dx_printed_readably|dx = 0.03 m is invalid: must divide 0.05 m|--dx|0.03"
+    "movable_bed_dam_break|dx_above_the_divisor|dx = 0.06 m is invalid: must divide 0.05 m|--dx|0.06"
+    "granular_collapse|dx_too_coarse|dx = 0.03 m is invalid: at most min\\(l0, h0\\) / 4 = 0.00795 m|--dx|0.03"
+    "submerged_collapse|dx_too_coarse|dx = 0.03 m is invalid: at most min\\(l0, h0\\) / 4 = 0.012 m|--dx|0.03")
+  foreach(case IN LISTS silt_message_cases)
+    silt_split_case("${case}")
+    set(name example.${case_first}.rejects_${case_second})
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${case_first}> -DMODE=bad_flag
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_${case_first}_${case_second}
+        "-DARGS=${case_args}" "-DEXPECT=${case_third}" -P ${check})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 10)
+  endforeach()
+  # --help states each example's dx rule; --version names silt's version and exits 0.
+  foreach(case "water_dam_break|at most L / 4 = 0.25 m" "movable_bed_dam_break|must divide 0.05 m"
+          "granular_collapse|at most min\\(l0, h0\\) / 4"
+          "submerged_collapse|at most min\\(l0, h0\\) / 4")
+    string(REPLACE "|" ";" case "${case}")
+    list(GET case 0 example)
+    list(GET case 1 expect)
+    add_test(NAME example.${example}.help_states_the_dx_rule
+      COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${example}>;--help" -DCODE=0
+        "-DEXPECT=--dx <m> +initial particle spacing \\[m\\] \\(> 0\\); ${expect}"
+        -P ${check_command})
+  endforeach()
+  foreach(example water_dam_break movable_bed_dam_break granular_collapse submerged_collapse
+          score_profiles 01_compose_a_solver)
+    add_test(NAME example.${example}.version
+      COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${example}>;--version" -DCODE=0
+        "-DEXPECT=^${example} \\(silt ${PROJECT_VERSION}\\)$" -P ${check_command})
   endforeach()
   # granular_collapse: outputs at a coarse resolution, and command-line rejections.
   add_test(NAME example.granular_collapse.smoke
@@ -109,7 +189,6 @@ if(SILT_BUILD_TESTS)
         -P ${check})
   endforeach()
   # score_profiles: exit code and output of one command.
-  set(check_score ${PROJECT_SOURCE_DIR}/tests/examples/check_command.cmake)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/measured_flat_bed.txt "x height\n1.0 0.1\n2.0, 0.1\n")
   set(mb_profiles ${mb_out}_terzaghi/profiles.csv)
   # name|exit code|output regex|arguments after --profiles <smoke profiles.csv>, |-separated.
@@ -118,18 +197,20 @@ if(SILT_BUILD_TESTS)
     "measured_flat_bed|0|^[0-9.e+-]+$|--time|0|--column|bed|--measured|${CMAKE_CURRENT_BINARY_DIR}/measured_flat_bed.txt"
     "rejects_missing_time|2|no profile at t|--time|0.3|--column|bed|--reference-profiles|${mb_profiles}"
     "rejects_bad_column|2|not one of bed|--time|0|--column|top|--reference-profiles|${mb_profiles}"
-    "rejects_malformed_measured|2|expected two numbers|--time|0|--column|bed|--measured|${check_score}"
-    "rejects_missing_file|2|cannot read|--time|0|--column|bed|--measured|/nonexistent/file.txt")
+    "rejects_malformed_measured|2|expected two numbers|--time|0|--column|bed|--measured|${check_command}"
+    "rejects_missing_file|2|cannot read|--time|0|--column|bed|--measured|/nonexistent/file.txt"
+    "reads_flag_equals_value|0|^0$|--time=0.04|--column=bed|--reference-profiles=${mb_profiles}"
+    "rejects_negative_time|2|--time: -1 is out of range \\(must be >= 0\\)|--time|-1|--column|bed|--reference-profiles|${mb_profiles}"
+    "rejects_repeated_flag|2|--column: given twice|--time|0|--column|bed|--column|bed|--reference-profiles|${mb_profiles}"
+    "rejects_missing_required|2|--time is required|--column|bed|--reference-profiles|${mb_profiles}"
+    "rejects_both_references|2|exactly one of --measured and --reference-profiles|--time|0|--column|bed|--measured|${CMAKE_CURRENT_BINARY_DIR}/measured_flat_bed.txt|--reference-profiles|${mb_profiles}")
   foreach(case IN LISTS score_cases)
-    string(REPLACE "|" ";" case "${case}")
-    list(GET case 0 name)
-    list(GET case 1 code)
-    list(GET case 2 expect)
-    list(SUBLIST case 3 -1 args)
-    add_test(NAME example.score_profiles.${name}
-      COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:score_profiles>;--profiles;${mb_profiles};${args}"
-        -DCODE=${code} "-DEXPECT=${expect}" -P ${check_score})
-    set_tests_properties(example.score_profiles.${name} PROPERTIES
+    silt_split_case("${case}")
+    add_test(NAME example.score_profiles.${case_first}
+      COMMAND ${CMAKE_COMMAND}
+        "-DCMD=$<TARGET_FILE:score_profiles>;--profiles;${mb_profiles};${case_args}"
+        -DCODE=${case_second} "-DEXPECT=${case_third}" -P ${check_command})
+    set_tests_properties(example.score_profiles.${case_first} PROPERTIES
       FIXTURES_REQUIRED movable_bed_profiles)
   endforeach()
 endif()

@@ -37,6 +37,7 @@
 #include <silt/transport/none.hpp>
 #include <silt/turbulence/none.hpp>
 #include <silt/turbulence/sps.hpp>
+#include <silt/version.hpp>
 #include <silt/viscosity/artificial.hpp>
 #include <silt/viscosity/laminar.hpp>
 #include <silt/viscosity/rheological.hpp>
