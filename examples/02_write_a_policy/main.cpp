@@ -57,8 +57,10 @@ int main(int argc, char** argv) {
         .set("dye_mass_start", start)
         .set("dye_mass_end", end);
     silt::app::write_summary(options, json);
-    std::printf("dye mass %.15g kg at the start, %.15g kg at t = %g s (relative change %.1e)\n",
-                start, end, solver.time(), (end - start) / start);
+    if (!options.quiet)
+      std::printf("dye mass %.15g kg at the start, %.15g kg at t = %g s (relative change %.1e)\n",
+                  start, end, solver.time(), (end - start) / start);
+    silt::app::print_outputs(options, report, {});
     return 0;
   });
 }

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <initializer_list>
 #include <numeric>
-#include <silt/io/number_text.hpp>
+#include <silt/core/number_text.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -17,13 +17,13 @@ namespace silt::examples {
 
 /// Throws std::invalid_argument "dx = <dx> m is invalid: <rule>".
 [[noreturn]] inline void reject_dx(double dx, const std::string& rule) {
-  throw std::invalid_argument("dx = " + io::number_text(dx) + " m is invalid: " + rule);
+  throw std::invalid_argument("dx = " + silt::number_text(dx) + " m is invalid: " + rule);
 }
 
 /// The rule "at most <what> / <count>": at least `count` particles across a length.
 [[nodiscard]] inline std::string at_most_rule(const std::string& what, double length, int count) {
   return "at most " + what + " / " + std::to_string(count) + " = " +
-         io::number_text(length / count, 3) + " m (" + std::to_string(count) + " particles across)";
+         silt::number_text(length / count, 3) + " m (" + std::to_string(count) + " particles across)";
 }
 
 /// Throws reject_dx(at_most_rule(...)) unless `count` particles fit across `length`, m.
@@ -43,8 +43,8 @@ inline void require_particles_across(double dx, const std::string& what, double 
 /// The rule "must divide <divisor> m" with its first admissible values, divisor / n.
 [[nodiscard]] inline std::string divides_rule(double divisor) {
   std::string values;
-  for (const int n : {1, 2, 4, 5, 10}) values += io::number_text(divisor / n, 6) + ", ";
-  return "must divide " + io::number_text(divisor, 6) + " m (" + io::number_text(divisor, 6) +
+  for (const int n : {1, 2, 4, 5, 10}) values += silt::number_text(divisor / n, 6) + ", ";
+  return "must divide " + silt::number_text(divisor, 6) + " m (" + silt::number_text(divisor, 6) +
          " / n for a whole number n: " + values + "...)";
 }
 

@@ -139,12 +139,12 @@ Rows read_profiles(const std::string& path, double t) {
   }
   if (rows.x.empty()) {
     std::string list;
-    for (const double v : times) list += (list.empty() ? "" : ", ") + silt::io::number_text(v);
-    throw UsageError("'" + path + "' has no profile at t = " + silt::io::number_text(t) +
+    for (const double v : times) list += (list.empty() ? "" : ", ") + silt::number_text(v);
+    throw UsageError("'" + path + "' has no profile at t = " + silt::number_text(t) +
                      " s (times: " + (list.empty() ? "none" : list) + ")");
   }
   if (!std::is_sorted(rows.x.begin(), rows.x.end()))
-    throw UsageError("'" + path + "': x is not sorted at t = " + silt::io::number_text(t));
+    throw UsageError("'" + path + "': x is not sorted at t = " + silt::number_text(t));
   return rows;
 }
 
@@ -209,7 +209,7 @@ int main(int argc, char** argv) {
                               : read_measured(o.measured, o.x_offset);
     if (measured.empty())
       throw UsageError("the reference has no " + o.column +
-                       " at t = " + silt::io::number_text(o.time));
+                       " at t = " + silt::number_text(o.time));
     const double r_x = silt::analysis::profile_error(measured, model_profile(rows, o.column));
     std::printf("%.6g\n", r_x);
     return 0;

@@ -58,7 +58,7 @@ using silt::examples::TimeSeries;
 
 /// A summary key with a time in it: "rx_t0.66".
 std::string timed_key(const std::string& prefix, double t) {
-  return prefix + "_t" + silt::io::number_text(t);
+  return prefix + "_t" + silt::number_text(t);
 }
 
 /// Base-pressure samples every this much simulated time, s.

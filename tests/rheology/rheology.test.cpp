@@ -358,7 +358,7 @@ TEST_CASE("Rheologies validate their parameters, naming the bad one", "[rheology
   CHECK_THAT(mu_i_message([](MuI& r) { r.mu_2 = r.mu_s; }),
              Catch::Contains("MuI.mu_2 = 0.3818628674187") && Catch::Contains("MuI.mu_s"));
   CHECK_THAT(mu_i_message([](MuI& r) { r.mu_2 = 0.3; }),
-             Catch::Contains("MuI.mu_2 = 0.2999") && Catch::Contains("valid range"));
+             Catch::Contains("MuI.mu_2 = 0.3 is invalid") && Catch::Contains("valid range"));
   CHECK_THAT(mu_i_message([](MuI& r) { r.inertial_number_scale = 0; }),
              Catch::Contains("MuI.inertial_number_scale = 0"));
   CHECK_THAT(mu_i_message([](MuI& r) { r.inertial_number_scale = -0.279; }),

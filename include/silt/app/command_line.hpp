@@ -18,7 +18,7 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
-#include <silt/io/number_text.hpp>
+#include <silt/core/number_text.hpp>
 #include <silt/io/vtk.hpp>
 #include <silt/version.hpp>
 #include <silt/viscous_stage/explicit.hpp>
@@ -89,7 +89,7 @@ struct Range {
 namespace detail {
 
 /// Shortest round-trip text of a number ("0.01", "1e-05", "inf").
-using io::number_text;
+using silt::number_text;
 
 /// Parses the whole of text as a number of type T (double or int); nullopt-like false on
 /// malformed text, trailing garbage, overflow, NaN or infinity. A leading '+' is accepted.

@@ -12,7 +12,7 @@
 #include <silt/io/atomic_file.hpp>
 #include <silt/io/checkpoint.hpp>
 #include <silt/io/json.hpp>
-#include <silt/io/number_text.hpp>
+#include <silt/core/number_text.hpp>
 #include <silt/io/particle_frame.hpp>
 #include <silt/io/vtk.hpp>
 #include <silt/solver/health.hpp>
@@ -65,13 +65,13 @@ template <class Solver>
   text += ": ";
   if (!options.restart.empty()) {
     text += "resuming " + options.restart.string() +
-            " at t = " + io::number_text(solver.time(), 6) + " s (step " +
+            " at t = " + silt::number_text(solver.time(), 6) + " s (step " +
             std::to_string(solver.steps()) + "), ";
   }
   text += std::to_string(solver.size()) + " particles (" + std::to_string(solver.fluid_count()) +
-          " fluid), dx = " + io::number_text(options.dx) + " m, " +
+          " fluid), dx = " + silt::number_text(options.dx) + " m, " +
           std::to_string(options.threads) + (options.threads == 1 ? " thread" : " threads") +
-          ", to t = " + io::number_text(options.t_end) + " s, output in " + options.out.string();
+          ", to t = " + silt::number_text(options.t_end) + " s, output in " + options.out.string();
   return text;
 }
 

@@ -4,20 +4,19 @@
 #pragma once
 
 #include <cmath>
-#include <sstream>
+#include <silt/core/number_text.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
 
 namespace silt {
 
-/// Throws std::invalid_argument("<name> = <value> is invalid: valid range is <range>").
+/// Throws std::invalid_argument("<name> = <value> is invalid: valid range is <range>"), the
+/// value in its shortest exact text (number_text: 0.03, not 0.029999999999999999).
 [[noreturn]] inline void throw_invalid(std::string_view name, double value,
                                        std::string_view range) {
-  std::ostringstream message;
-  message.precision(17);
-  message << name << " = " << value << " is invalid: valid range is " << range;
-  throw std::invalid_argument(message.str());
+  throw std::invalid_argument(std::string(name) + " = " + number_text(value) +
+                              " is invalid: valid range is " + std::string(range));
 }
 
 /// value must be finite and > 0.
@@ -40,10 +39,8 @@ inline void require_in_range(std::string_view name, double value, double lower, 
                              bool lower_open = false) {
   const bool low_ok = lower_open ? value > lower : value >= lower;
   if (!low_ok || !(value <= upper)) {
-    std::ostringstream range;
-    range.precision(17);
-    range << (lower_open ? "(" : "[") << lower << ", " << upper << "]";
-    throw_invalid(name, value, range.str());
+    throw_invalid(name, value,
+                  (lower_open ? "(" : "[") + number_text(lower) + ", " + number_text(upper) + "]");
   }
 }
 

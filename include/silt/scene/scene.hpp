@@ -13,7 +13,7 @@
 #include <silt/core/fields.hpp>
 #include <silt/core/types.hpp>
 #include <silt/core/validate.hpp>
-#include <silt/io/number_text.hpp>
+#include <silt/core/number_text.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -194,12 +194,12 @@ class Scene {
   void reserve_for(std::string_view what, double added) {
     const double total = static_cast<double>(particles_.size()) + added;
     if (total > static_cast<double>(max_particles_)) {
-      const auto num = [](double value) { return io::number_text(value, 3); };
-      const auto count = [](double value) { return io::count_text(value); };
+      const auto num = [](double value) { return silt::number_text(value, 3); };
+      const auto count = [](double value) { return silt::count_text(value); };
       const double gigabytes = 1e-9 * static_cast<double>(reckoned_bytes_per_particle);
       const std::size_t memory = physical_memory_bytes();
       throw std::invalid_argument(
-          "Scene: " + std::string(what) + " at spacing " + io::number_text(spacing_) +
+          "Scene: " + std::string(what) + " at spacing " + silt::number_text(spacing_) +
           " m would bring the scene to " + count(total) + " particles, about " +
           num(total * gigabytes) + " GB at " + std::to_string(reckoned_bytes_per_particle) +
           " bytes per particle; the limit is " + count(static_cast<double>(max_particles_)) +

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <string>
 
-namespace silt::io {
+namespace silt {
 
 /// The shortest text that reads back to value (std::to_chars): "0.01", "1e-05", "inf", "nan".
 [[nodiscard]] inline std::string number_text(double value) {
@@ -34,4 +34,4 @@ namespace silt::io {
   return number_text(count, 3);
 }
 
-}  // namespace silt::io
+}  // namespace silt
