@@ -4,8 +4,10 @@
 #pragma once
 
 #include <concepts>
+#include <cstddef>
 #include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
+#include <silt/core/fields.hpp>
 #include <silt/core/integrated.hpp>
 #include <type_traits>
 
@@ -39,6 +41,29 @@ namespace integrator {
 template <class... Fields, class F>
 void integrated_for_each(detail::TypeList<Fields...>, F&& f) {
   (f(Fields{}), ...);
+}
+
+/// For particle i and each integrated field F of List: keeps the start copy and advances it,
+/// Start<F> = F, F = Start<F> + dt D F / Dt (the first stage of a two-stage scheme).
+template <class List, class Particles, class Scalar>
+void start_and_advance(Particles& p, std::size_t i, Scalar dt) {
+  integrated_for_each(List{}, [&](auto f) {
+    using F = decltype(f);
+    auto& value = p.template get<typename F::field>();
+    auto& start = p.template get<field::Start<typename F::field>>();
+    start[i] = value[i];
+    value[i] = start[i] + dt * p.template get<typename F::rate>()[i];
+  });
+}
+
+/// For particle i and each integrated field F of List: F = Start<F> + dt D F / Dt.
+template <class List, class Particles, class Scalar>
+void advance_from_start(Particles& p, std::size_t i, Scalar dt) {
+  integrated_for_each(List{}, [&](auto f) {
+    using F = decltype(f);
+    p.template get<typename F::field>()[i] = p.template get<field::Start<typename F::field>>()[i] +
+                                             dt * p.template get<typename F::rate>()[i];
+  });
 }
 
 }  // namespace integrator

@@ -41,13 +41,7 @@ struct PredictorCorrector {
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) {
       x0[i] = x[i];
-      integrated_for_each(Integrated{}, [&](auto f) {
-        using F = decltype(f);
-        auto& value = p.template get<typename F::field>();
-        auto& start = p.template get<field::Start<typename F::field>>();
-        start[i] = value[i];
-        value[i] = start[i] + half * p.template get<typename F::rate>()[i];
-      });
+      start_and_advance<Integrated>(p, static_cast<std::size_t>(i), half);
     }
     system.solve_implicit(half);  // an implicit viscous stage, before positions move
 #pragma omp parallel for schedule(static)
@@ -56,14 +50,8 @@ struct PredictorCorrector {
 
     system.evaluate_rates();
 #pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
-      integrated_for_each(Integrated{}, [&](auto f) {
-        using F = decltype(f);
-        p.template get<typename F::field>()[i] =
-            p.template get<field::Start<typename F::field>>()[i] +
-            dt * p.template get<typename F::rate>()[i];
-      });
-    }
+    for (std::int64_t i = 0; i < n; ++i)
+      advance_from_start<Integrated>(p, static_cast<std::size_t>(i), dt);
     system.solve_implicit(dt);
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i)

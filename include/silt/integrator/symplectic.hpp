@@ -36,15 +36,8 @@ struct Symplectic {
     const Scalar dt = system.evaluate_rates();
     const Scalar half = Scalar(0.5) * dt;
 #pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
-      integrated_for_each(Integrated{}, [&](auto f) {
-        using F = decltype(f);
-        auto& value = p.template get<typename F::field>();
-        auto& start = p.template get<field::Start<typename F::field>>();
-        start[i] = value[i];
-        value[i] = start[i] + half * p.template get<typename F::rate>()[i];
-      });
-    }
+    for (std::int64_t i = 0; i < n; ++i)
+      start_and_advance<Integrated>(p, static_cast<std::size_t>(i), half);
     system.solve_implicit(half);  // an implicit viscous stage, before positions move
 #pragma omp parallel for schedule(static)
     for (std::int64_t i = 0; i < n; ++i) x[i] += half * v0[i];
