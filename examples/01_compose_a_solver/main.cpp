@@ -2,7 +2,7 @@
 // Tutorial 01: compose a solver of your own.
 //
 // A silt solver is a type: `silt::Solver<Dim, Policies...>`. Each policy picks one piece of
-// physics or numerics; families you leave out take their defaults (see silt/solver/solver.hpp).
+// physics or numerics; families you leave out take their defaults (README, "Policies").
 // Policies may come in any order, and a policy you do not name costs nothing: no particle
 // field, no loop. This program builds a small 2D dam break twice, once with the defaults and
 // once with a hand-picked composition, and prints what each one stores and how fast it runs.
