@@ -190,7 +190,8 @@ class Solver {
     prepare();
     if constexpr (wall_pass_v<Boundary>) detail::wall_pass(*this);
     if constexpr (gradient_pass) evaluate_gradients();
-    const Scalar dt = detail::policy_rates(*this, policies(), detail::force_pass(*this));
+    const Scalar force_dt = detail::force_pass(*this);
+    const Scalar dt = detail::policy_rates(*this, policies(), force_dt);
     return config_.fixed_time_step > 0 ? static_cast<Scalar>(config_.fixed_time_step) : dt;
   }
   /// The gradient pass alone (an implicit stage's Picard iterations rerun it).
