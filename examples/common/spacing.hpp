@@ -23,7 +23,8 @@ namespace silt::examples {
 /// The rule "at most <what> / <count>": at least `count` particles across a length.
 [[nodiscard]] inline std::string at_most_rule(const std::string& what, double length, int count) {
   return "at most " + what + " / " + std::to_string(count) + " = " +
-         silt::number_text(length / count, 3) + " m (" + std::to_string(count) + " particles across)";
+         silt::number_text(length / count, 3) + " m (" + std::to_string(count) +
+         " particles across)";
 }
 
 /// Throws reject_dx(at_most_rule(...)) unless `count` particles fit across `length`, m.

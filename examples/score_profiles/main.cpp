@@ -208,8 +208,7 @@ int main(int argc, char** argv) {
                               ? reference_points(read_profiles(o.reference, o.time), o.column)
                               : read_measured(o.measured, o.x_offset);
     if (measured.empty())
-      throw UsageError("the reference has no " + o.column +
-                       " at t = " + silt::number_text(o.time));
+      throw UsageError("the reference has no " + o.column + " at t = " + silt::number_text(o.time));
     const double r_x = silt::analysis::profile_error(measured, model_profile(rows, o.column));
     std::printf("%.6g\n", r_x);
     return 0;

@@ -174,7 +174,8 @@ void check_effective_pressure_field() {
   int sediment = 0, others = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     if (kind[i] == silt::field::Kind::fluid && phase[i] == silt::phase::sediment) {
-      const double pore = solver.effective_pressure().pore_pressure(x[i], rho[i], solver.phases(), g);
+      const double pore =
+          solver.effective_pressure().pore_pressure(x[i], rho[i], solver.phases(), g);
       REQUIRE(p_eff[i] == Approx(pressure[i] - pore).epsilon(1e-12).margin(1e-9));
       REQUIRE(p_eff[i] > 0);  // under the weight of the grains above
       ++sediment;

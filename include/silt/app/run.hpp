@@ -9,10 +9,10 @@
 #include <initializer_list>
 #include <silt/app/command_line.hpp>
 #include <silt/app/progress.hpp>
+#include <silt/core/number_text.hpp>
 #include <silt/io/atomic_file.hpp>
 #include <silt/io/checkpoint.hpp>
 #include <silt/io/json.hpp>
-#include <silt/core/number_text.hpp>
 #include <silt/io/particle_frame.hpp>
 #include <silt/io/vtk.hpp>
 #include <silt/solver/health.hpp>

@@ -11,9 +11,9 @@
 #include <cstdint>
 #include <limits>
 #include <silt/core/fields.hpp>
+#include <silt/core/number_text.hpp>
 #include <silt/core/types.hpp>
 #include <silt/core/validate.hpp>
-#include <silt/core/number_text.hpp>
 #include <stdexcept>
 #include <string>
 #include <string_view>
