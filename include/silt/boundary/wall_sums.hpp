@@ -3,8 +3,11 @@
 /// The kernel-weighted sums over a boundary particle's fluid neighbours (Adami et al. 2012).
 #pragma once
 
+#include <cmath>
+#include <silt/core/fields.hpp>
 #include <silt/core/hydrostatic.hpp>
 #include <silt/core/types.hpp>
+#include <span>
 
 namespace silt::boundary {
 
@@ -30,5 +33,28 @@ struct WallSums {
           carried_pressure(p_f, rho_f, gravity, Vec<Dim, double>(r_wf.template cast<double>()));
   }
 };
+
+/// Sums (WallSums) over the fluid neighbours f of boundary particle w of `system`, with the
+/// pressure pressure_of(f) and the density density_of(f) of each (double).
+template <class Sums, class System, class PressureOf, class DensityOf>
+[[nodiscard]] Sums fluid_neighbour_sums(const System& system, Index w, PressureOf&& pressure_of,
+                                        DensityOf&& density_of) {
+  using VecType = typename System::VecType;
+  using Scalar = typename System::scalar_type;
+  const auto& particles = system.particles();
+  const auto& x = particles.template get<field::Position>();
+  const auto& v = particles.template get<field::Velocity>();
+  const auto& kind = particles.template get<field::ParticleKind>();
+  const auto& kernel = system.kernel();
+  const Vec<System::dimension, double> gravity = system.config().gravity;
+  Sums sums;
+  system.neighbours().for_each_neighbour(w, std::span<const VecType>(x.data(), x.size()),
+                                         [&](Index f, const VecType& r_wf, Scalar r_sq) {
+                                           if (kind[f] != field::Kind::fluid) return;
+                                           sums.add(kernel.value(std::sqrt(r_sq)), v[f],
+                                                    pressure_of(f), density_of(f), gravity, r_wf);
+                                         });
+  return sums;
+}
 
 }  // namespace silt::boundary

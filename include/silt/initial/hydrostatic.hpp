@@ -25,8 +25,7 @@ void hydrostatic(System& system, double surface_elevation) {
   auto& rho = particles.template get<field::Density>();
   const auto& eos = system.materials().eos(0);
   const double g = system.config().gravity.norm();
-  const Scalar rest_pressure =
-      eos.template pressure<Scalar>(static_cast<Scalar>(eos.rest_density()));
+  const Scalar rest_pressure = system.materials().template rest_pressure<Scalar>(0);
   for (std::size_t i = 0; i < particles.size(); ++i) {
     const double depth = std::max(0.0, surface_elevation - static_cast<double>(x[i][dim - 1]));
     const double p = eos.rest_density() * g * depth;
@@ -43,18 +42,14 @@ void hydrostatic(System& system, double surface_elevation) {
 template <class System>
 void at_rest(System& system) {
   using Scalar = typename System::scalar_type;
-  using VecType = Vec<System::dimension, Scalar>;
   constexpr int dim = System::dimension;
   auto& particles = system.particles();
   const auto& x = particles.template get<field::Position>();
-  const auto& v = particles.template get<field::Velocity>();
   const auto& kind = particles.template get<field::ParticleKind>();
   auto& rho = particles.template get<field::Density>();
   const auto& materials = system.materials();
-  const auto& kernel = system.kernel();
   const double dx = system.config().particle_spacing;
-  const Vec<dim, double> gravity = system.config().gravity;
-  const double g = gravity.norm();
+  const double g = system.config().gravity.norm();
   const auto rest_density = [&](Index i) {
     return static_cast<double>(
         static_cast<Scalar>(materials.eos(materials.phase_of(i, particles)).rest_density()));
@@ -83,12 +78,8 @@ void at_rest(System& system) {
   // Boundary particles: the fluid's pressure extrapolated through the wall.
   for (Index j = 0; j < static_cast<Index>(particles.size()); ++j) {
     if (kind[j] == field::Kind::fluid) continue;
-    boundary::WallSums<dim, Scalar, true> sums;
-    system.neighbours().for_each_neighbour(
-        j, {x.data(), x.size()}, [&](Index f, const VecType& r_jf, Scalar r_sq) {
-          if (kind[f] != field::Kind::fluid) return;
-          sums.add(kernel.value(std::sqrt(r_sq)), v[f], gauge[f], rest_density(f), gravity, r_jf);
-        });
+    const auto sums = boundary::fluid_neighbour_sums<boundary::WallSums<dim, Scalar, true>>(
+        system, j, [&](Index f) { return gauge[f]; }, rest_density);
     gauge[j] = sums.weight > 0 ? std::max(0.0, sums.pressure / sums.weight) : 0.0;
   }
   for (Index i = 0; i < static_cast<Index>(particles.size()); ++i) {

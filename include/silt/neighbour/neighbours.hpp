@@ -30,7 +30,6 @@ class Neighbours {
  public:
   using VecT = Vec<Dim, Scalar>;
   using Grid = CellList<Dim, Scalar>;
-  static constexpr bool with_list = WithList;
 
   /// `skin`: the list's skin as a fraction of the support radius (unused without a list).
   Neighbours(const typename Grid::Config& grid, Scalar skin) : cells_(grid), skin_(skin) {}

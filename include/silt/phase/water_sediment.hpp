@@ -56,8 +56,7 @@ struct WaterSediment {
   using fields = detail::TypeList<field::Phase, field::StrainRate, field::DynamicViscosity,
                                   field::SolidConcentration>;
   static constexpr int count = 2;
-  /// The phase whose pressure is the pore pressure, and the grain skeleton's (effective_pressure).
-  static constexpr std::uint8_t pore_fluid_phase = water;
+  /// The grain skeleton's phase, the one an effective-pressure model acts on.
   static constexpr std::uint8_t skeleton_phase = sediment;
   /// The gradient pass gives every particle its eta, at fluid particles only.
   static constexpr bool gradient_pass = true;

@@ -17,6 +17,7 @@
 #include <silt/solver/detail/force_pass.hpp>
 #include <silt/solver/detail/gradient_pass.hpp>
 #include <silt/solver/detail/load.hpp>
+#include <silt/solver/detail/rates_pass.hpp>
 #include <silt/solver/detail/wall_pass.hpp>
 #include <silt/solver/health.hpp>
 #include <span>

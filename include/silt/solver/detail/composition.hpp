@@ -3,7 +3,6 @@
 /// Sorting `Solver<Dim, Policies...>`'s policies into families and checking each contract.
 #pragma once
 
-#include <algorithm>
 #include <concepts>
 #include <silt/boundary/concept.hpp>
 #include <silt/boundary/dynamic.hpp>
@@ -33,7 +32,6 @@
 #include <silt/viscosity/concept.hpp>
 #include <silt/viscous_stage/concept.hpp>
 #include <silt/viscous_stage/explicit.hpp>
-#include <tuple>
 #include <type_traits>
 
 namespace silt::detail {
@@ -75,28 +73,6 @@ struct Pick<F, Default, P, Ps...> {
 template <class F, class Default, class... Ps>
 using pick_t = typename Pick<F, Default, Ps...>::type;
 
-/// After the force pass: each policy's rates(system), where it has one; returns dt lowered to
-/// each policy's time_step_bound(system), where it has one.
-template <class System, class Policies, class Scalar>
-Scalar policy_rates(System& system, const Policies& policies, Scalar dt) {
-  std::apply(
-      [&](const auto&... policy) {
-        (
-            [&] {
-              if constexpr (requires { policy.rates(system); }) policy.rates(system);
-            }(),
-            ...);
-        (
-            [&] {
-              if constexpr (requires { policy.time_step_bound(system); })
-                dt = std::min(dt, static_cast<Scalar>(policy.time_step_bound(system)));
-            }(),
-            ...);
-      },
-      policies);
-  return dt;
-}
-
 /// Whether G is the materials' equation of state, viscosity, or the rheology of that viscosity
 /// (phase::Single binds the solver's policies of those families), so that a constructor
 /// argument of that type sets it.
@@ -112,10 +88,6 @@ template <class G, class Materials>
 inline constexpr bool rheology_of_v = requires(Materials& m) {
   requires std::is_same_v<G, decltype(m.viscosity.rheology)>;
 };
-
-/// Passes over the neighbours that the policies' rates() make.
-template <class... Ps>
-inline constexpr int rates_passes_v = (0 + ... + int{rates_neighbour_pass_v<Ps>});
 
 /// field::Start<F> of every integrated field F.
 template <class List>

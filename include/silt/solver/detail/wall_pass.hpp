@@ -3,11 +3,10 @@
 /// The wall pass: each boundary particle's sums over its fluid neighbours, to its boundary policy.
 #pragma once
 
-#include <cmath>
 #include <cstdint>
+#include <silt/boundary/wall_sums.hpp>
 #include <silt/core/fields.hpp>
 #include <silt/core/types.hpp>
-#include <span>
 
 namespace silt::detail {
 
@@ -17,32 +16,22 @@ namespace silt::detail {
 /// in parallel.
 template <class System>
 void wall_pass(System& system) {
-  using Scalar = typename System::scalar_type;
-  using VecType = typename System::VecType;
-  using Sums = typename System::Boundary::template WallSums<System::dimension, Scalar>;
+  using Sums =
+      typename System::Boundary::template WallSums<System::dimension, typename System::scalar_type>;
   auto& particles = system.particles();
-  const auto& x = particles.template get<field::Position>();
-  const auto& v = particles.template get<field::Velocity>();
   const auto& rho = particles.template get<field::Density>();
   const auto& p = particles.template get<field::Pressure>();
   const auto& kind = particles.template get<field::ParticleKind>();
-  const auto& kernel = system.kernel();
-  const auto& neighbours = system.neighbours();
   const auto& boundary = system.boundary();
   const auto& materials = system.materials();
-  const Vec<System::dimension, double> gravity = system.config().gravity;
-  const std::span<const VecType> positions(x.data(), x.size());
   const auto n = static_cast<std::int64_t>(particles.size());
 #pragma omp parallel for schedule(static)
   for (std::int64_t jj = 0; jj < n; ++jj) {
     const auto j = static_cast<Index>(jj);
     if (kind[j] == field::Kind::fluid) continue;
-    Sums sums;
-    neighbours.for_each_neighbour(j, positions, [&](Index f, const VecType& r_jf, Scalar r_sq) {
-      if (kind[f] != field::Kind::fluid) return;
-      sums.add(kernel.value(std::sqrt(r_sq)), v[f], static_cast<double>(p[f]),
-               static_cast<double>(rho[f]), gravity, r_jf);
-    });
+    const auto sums = boundary::fluid_neighbour_sums<Sums>(
+        system, j, [&](Index f) { return static_cast<double>(p[f]); },
+        [&](Index f) { return static_cast<double>(rho[f]); });
     boundary.finish_wall(j, sums, particles, materials);
   }
 }
