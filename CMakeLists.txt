@@ -5,7 +5,6 @@ project(silt VERSION 0.1.0 DESCRIPTION "Header-only SPH for water-sediment flows
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 
-option(SILT_USE_OPENMP "Parallelise particle and pair loops with OpenMP when it is found" ON)
 option(SILT_BUILD_TESTS "Build the test suite (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
 option(SILT_BUILD_EXAMPLES "Build the example programs (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
 option(SILT_BUILD_BENCHMARKS "Build the Google Benchmark programs (top-level builds only)" ${PROJECT_IS_TOP_LEVEL})
@@ -27,14 +26,9 @@ target_include_directories(silt INTERFACE
 target_compile_features(silt INTERFACE cxx_std_20)
 target_link_libraries(silt INTERFACE Eigen3::Eigen)
 
-set(SILT_WITH_OPENMP OFF)
-if(SILT_USE_OPENMP)
-  find_package(OpenMP COMPONENTS CXX)
-  if(OpenMP_CXX_FOUND)
-    target_link_libraries(silt INTERFACE OpenMP::OpenMP_CXX)
-    set(SILT_WITH_OPENMP ON)
-  endif()
-endif()
+# silt/core/parallel.hpp runs loops on std::threads.
+find_package(Threads REQUIRED)
+target_link_libraries(silt INTERFACE Threads::Threads)
 
 # Install: headers, exported target, package config (find_package(silt CONFIG)).
 if(SILT_INSTALL)

@@ -7,6 +7,11 @@ foreach(source IN LISTS silt_bench_sources)
   target_link_libraries(bench_${name} PRIVATE silt::silt benchmark::benchmark)
   silt_project_options(bench_${name})
 endforeach()
+# The minimal kernel is the yardstick written without silt: plain OpenMP loops.
+find_package(OpenMP COMPONENTS CXX)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(bench_minimal_kernel PRIVATE OpenMP::OpenMP_CXX)
+endif()
 
 # What accuracy costs in time: a plain program (no Google Benchmark), run by
 # scripts/accuracy-vs-time.sh.

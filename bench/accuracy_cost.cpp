@@ -26,7 +26,7 @@
 //              median of 5 timings of 20 steps each, after 20 warm-up steps.
 //   --quick    shrinks every run (end times / 10, coarser dam break, fewer timings): a smoke
 //              check of the program and the script, not a measurement.
-// Threads: OMP_NUM_THREADS (the script sets 1).
+// Threads: SILT_NUM_THREADS (the script sets 1).
 #include <algorithm>
 #include <chrono>
 #include <cmath>

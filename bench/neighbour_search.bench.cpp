@@ -53,25 +53,29 @@ silt::neighbour::CellList<Dim, Scalar> make_lattice(std::int64_t n,
 template <int Dim>
 std::int64_t count_pairs(const silt::neighbour::CellList<Dim, Scalar>& cells,
                          const std::vector<silt::Vec<Dim, Scalar>>& x, bool pairs) {
-  std::int64_t count = 0;
-  if (!pairs) {
-#pragma omp parallel for reduction(+ : count) schedule(static)
-    for (std::int64_t i = 0; i < static_cast<std::int64_t>(x.size()); ++i)
-      cells.for_each_neighbour(static_cast<Index>(i), x,
-                               [&count](Index, const silt::Vec<Dim, Scalar>&, Scalar) { ++count; });
-    return count;
-  }
+  const auto plus = [](std::int64_t a, std::int64_t b) { return a + b; };
+  if (!pairs)
+    return silt::parallel::reduce(
+        static_cast<std::int64_t>(x.size()), std::int64_t{0},
+        [&](std::int64_t i, std::int64_t& count) {
+          cells.for_each_neighbour(
+              static_cast<Index>(i), x,
+              [&count](Index, const silt::Vec<Dim, Scalar>&, Scalar) { ++count; });
+        },
+        plus);
   const auto slabs = static_cast<std::int64_t>(cells.slab_count());
-  for (int colour = 0; colour < cells.slab_colours; ++colour) {
-#pragma omp parallel for reduction(+ : count) schedule(dynamic, 1)
-    for (std::int64_t s = 0; s < slabs; ++s) {
-      if (cells.slab_colour(static_cast<Index>(s)) != colour) continue;
+  std::vector<std::int64_t> counts(static_cast<std::size_t>(silt::parallel::thread_count()), 0);
+  for (int colour = 0; colour < cells.slab_colours; ++colour)
+    silt::parallel::for_each_dynamic(slabs, [&](std::int64_t s, int member) {
+      if (cells.slab_colour(static_cast<Index>(s)) != colour) return;
+      std::int64_t& count = counts[static_cast<std::size_t>(member)];
       for (Index i = cells.slab_begin(static_cast<Index>(s));
            i < cells.slab_begin(static_cast<Index>(s + 1)); ++i)
         cells.for_each_later_neighbour(
             i, x, [&count](Index, const silt::Vec<Dim, Scalar>&, Scalar) { ++count; });
-    }
-  }
+    });
+  std::int64_t count = 0;
+  for (const std::int64_t c : counts) count += c;
   return count;
 }
 

@@ -14,7 +14,6 @@
 #include "../examples/movable_bed_dam_break/movable_bed_dam_break.hpp"
 #include "../examples/water_dam_break/water_dam_break.hpp"
 #ifdef _OPENMP
-#include <omp.h>
 #endif
 
 namespace {
@@ -58,7 +57,7 @@ void time_steps(benchmark::State& state, SolverType& solver) {
   state.counters["particles"] = static_cast<double>(solver.size());
   state.counters["bytes_per_particle"] = solver.bytes_per_particle();
 #ifdef _OPENMP
-  state.counters["threads"] = omp_get_max_threads();
+  state.counters["threads"] = silt::parallel::thread_count();
 #else
   state.counters["threads"] = 1;
 #endif

@@ -54,7 +54,7 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DSILT_WARNINGS_AS_ERRORS=
 silt_phase "Building accuracy_cost, granular_collapse, submerged_collapse with $jobs jobs"
 cmake --build "$build_dir" -j "$jobs" --target accuracy_cost granular_collapse submerged_collapse
 
-export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
+export SILT_NUM_THREADS=1
 mkdir -p "$out_dir" "$data_dir" "$figure_dir"
 quick_flag=()
 if ((quick)); then

@@ -7,8 +7,8 @@
 #
 # Usage: bash scripts/compare-benchmarks.sh <old binary> <new binary> <benchmark filter regex>
 #          [rounds (default 5)] [repetitions per run (default 3)]
-# Environment: OMP_NUM_THREADS as for the benchmarks themselves (e.g. 2).
-# Example: OMP_NUM_THREADS=2 bash scripts/compare-benchmarks.sh build-old/bench/bench_solver_step \
+# Environment: SILT_NUM_THREADS as for the benchmarks themselves (e.g. 2).
+# Example: SILT_NUM_THREADS=2 bash scripts/compare-benchmarks.sh build-old/bench/bench_solver_step \
 #            build/bench/bench_solver_step 'BM_(WaterDamBreak|MovableBed)Step/100' 6
 set -euo pipefail
 

@@ -23,7 +23,7 @@
 # Environment: SILT_BUILD_DIR  build folder, relative to the repository root
 #                              (default: build-validation)
 #              SILT_JOBS       parallel build jobs (default: nproc)
-#              SILT_THREADS    OpenMP threads of each run (default: 2); the results do not
+#              SILT_THREADS    threads of each run (default: 2); the results do not
 #                              depend on it, the wall times do
 #              SILT_OUT_DIR    outputs (default: out/validation)
 #              SILT_DATA_DIR   the measured data (default: ../shared/data beside the repository,
@@ -62,8 +62,6 @@ silt_phase "Building the examples with $jobs jobs"
 cmake --build "$build_dir" -j "$jobs" --target water_dam_break granular_collapse \
   movable_bed_dam_break submerged_collapse score_profiles
 mkdir -p "$out_dir" "$figure_dir"
-# OpenMP's default wait policy: OMP_WAIT_POLICY=passive costs about 8 x the time on 2 threads at
-# these particle counts (121 s against 15 s for the granular collapse at l0/25).
 
 # Resolutions and end times; --quick shrinks every run.
 if ((quick)); then

@@ -19,12 +19,11 @@ foreach(source IN LISTS silt_test_sources)
   target_compile_definitions(${target} PRIVATE SILT_DATA_DIR="${SILT_DATA_DIR}"
     SILT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   silt_project_options(${target})
-  # ctest runs tests side by side: one OpenMP thread each (tests that need more set it), and
-  # passive waiting so that an oversubscribed core is not burnt spinning.
+  # ctest runs tests side by side: one thread each (tests that need more set it).
   # Label: the test's folder (solver, sediment, stability, ...): `ctest -L stability`.
   string(REGEX REPLACE "/.*$" "" label ${rel})
   catch_discover_tests(${target} TEST_PREFIX "${stem}: " PROPERTIES SKIP_RETURN_CODE 4
-    LABELS ${label} ENVIRONMENT OMP_NUM_THREADS=1 ENVIRONMENT_MODIFICATION OMP_WAIT_POLICY=set:passive)
+    LABELS ${label} ENVIRONMENT SILT_NUM_THREADS=1)
 endforeach()
 add_subdirectory(package)
 

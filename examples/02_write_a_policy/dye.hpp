@@ -70,11 +70,10 @@ struct Dye {
     const auto kappa = static_cast<Scalar>(diffusivity);
     const std::span<const VecType> positions(x.data(), x.size());
     const auto n = static_cast<std::int64_t>(particles.size());
-#pragma omp parallel for schedule(static)
-    for (std::int64_t ii = 0; ii < n; ++ii) {
+    silt::parallel::for_each(n, [&](std::int64_t ii) {
       const auto i = static_cast<silt::Index>(ii);
       rate[i] = 0;
-      if (kind[i] != silt::field::Kind::fluid) continue;
+      if (kind[i] != silt::field::Kind::fluid) return;
       Scalar sum = 0;
       system.neighbours().for_each_neighbour(
           i, positions, [&](silt::Index j, const VecType& /*r_ij*/, Scalar r_sq) {
@@ -83,7 +82,7 @@ struct Dye {
                    kernel.gradient_factor(std::sqrt(r_sq));
           });
       rate[i] = kappa * sum;
-    }
+    });
   }
 
   /// Explicit diffusion is stable for dt <= 0.125 h^2 / kappa (the bound silt's explicit

@@ -9,6 +9,7 @@
 #include <silt/boundary/extrapolated_slip.hpp>
 #include <silt/boundary/repulsive.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/precision.hpp>
 #include <silt/core/types.hpp>
 #include <silt/diffusion/delta_sph.hpp>

@@ -3,9 +3,9 @@
 # build needs, and parses the --quick option of the validation and sweep scripts. Not meant to
 # be run on its own.
 
-# Debian 12 packages for: compiler (g++ brings libgomp for OpenMP), build tools, Eigen 3.4,
-# Catch2 2.13 (tests), Google Benchmark (bench/), zlib (the examples' --frame-encoding zlib; the
-# library itself needs only Eigen). None of their CMake configs needs pkg-config.
+# Debian 12 packages for: compiler (g++, whose libgomp only the minimal-kernel benchmark uses),
+# build tools, Eigen 3.4, Catch2 2.13 (tests), Google Benchmark (bench/), zlib (the examples'
+# --frame-encoding zlib; the library itself needs only Eigen). None of their CMake configs needs pkg-config.
 silt_deps=(g++ cmake make libeigen3-dev catch2 libbenchmark-dev zlib1g-dev)
 # What the test command needs beyond the build: VTK 9's Python reader, with which
 # tests/io/read_frames.py reads the examples' frames (reported skipped without it).

@@ -17,24 +17,22 @@
 #include <vector>
 
 #ifdef _OPENMP
-#include <omp.h>
 #endif
 
 namespace {
 
-// The solver runs below hold 1 to ~250 particles: OpenMP fork/join per loop (about 20 per
-// step) then costs far more than the work, and on a loaded machine with two cores it can take
-// 30 s instead of 0.5 s. Results do not depend on the thread count
+// The solver runs below hold 1 to ~250 particles: starting and joining the team for each loop
+// (about 20 per step) then costs more than the work. Results do not depend on the thread count
 // (tests/solver/composition.test.cpp checks that), so run them on one thread.
 class SingleThread {
  public:
-#ifdef _OPENMP
-  SingleThread() : previous_(omp_get_max_threads()) { omp_set_num_threads(1); }
-  ~SingleThread() { omp_set_num_threads(previous_); }
+  SingleThread() : previous_(silt::parallel::thread_count()) {
+    silt::parallel::set_thread_count(1);
+  }
+  ~SingleThread() { silt::parallel::set_thread_count(previous_); }
 
  private:
   int previous_;
-#endif
 };
 
 using Vec2 = silt::Vec<2, double>;

@@ -11,7 +11,7 @@
 #include <span>
 #include <vector>
 #ifdef _OPENMP
-#include <omp.h>
+#include <silt/core/parallel.hpp>
 #endif
 
 #include "support/skip.hpp"
@@ -97,34 +97,30 @@ TEST_CASE("Conjugate gradient solves an SPD system to its tolerance", "[viscous_
   CHECK(guess[7] == Vec2::Zero());
 }
 
-TEST_CASE("Blocked sums do not depend on the thread count", "[viscous_stage][openmp]") {
-#ifdef _OPENMP
+TEST_CASE("Blocked sums do not depend on the thread count", "[viscous_stage][parallel]") {
   const std::int64_t n = 100000;
   const auto term = [](std::int64_t i) {
     const double t = static_cast<double>(i);
     return Eigen::Array<double, 1, 1>(std::sin(t) * 1e3 + 1.0 / (1.0 + t));
   };
-  const int previous = omp_get_max_threads();
-  omp_set_dynamic(0);
-  const auto plain = [&] {
-    double sum = 0;
-#pragma omp parallel for reduction(+ : sum)
-    for (std::int64_t i = 0; i < n; ++i) sum += term(i)[0];
-    return sum;
+  const int previous = silt::parallel::thread_count();
+  const auto plain = [&] {  // one running sum per thread, the threads' sums then added
+    return silt::parallel::reduce(
+        n, 0.0, [&](std::int64_t i, double& sum) { sum += term(i)[0]; },
+        [](double a, double b) { return a + b; });
   };
-  omp_set_num_threads(1);
+  silt::parallel::set_thread_count(1);
   const double blocked_one = silt::detail::blocked_sum<1>(n, term)[0];
   const double plain_one = plain();
-  omp_set_num_threads(2);
-  REQUIRE(omp_get_max_threads() == 2);
+  silt::parallel::set_thread_count(2);
+  silt::parallel::set_benching(false);  // both threads on every loop, even on a loaded machine
+  REQUIRE(silt::parallel::thread_count() == 2);
   const double blocked_two = silt::detail::blocked_sum<1>(n, term)[0];
   const double plain_two = plain();
-  omp_set_num_threads(previous);
+  silt::parallel::set_benching(true);
+  silt::parallel::set_thread_count(previous);
   INFO("blocked " << blocked_one << " / " << blocked_two << ", plain reduction " << plain_one
                   << " / " << plain_two);
   CHECK(blocked_one == blocked_two);  // bitwise
   CHECK(plain_one != plain_two);      // the control: order matters for these terms
-#else
-  SILT_SKIP("built without OpenMP: nothing to compare");
-#endif
 }

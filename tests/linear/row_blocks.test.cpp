@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <cstdint>
+#include <silt/core/parallel.hpp>
 #include <silt/linear/row_blocks.hpp>
 #include <vector>
 
@@ -23,8 +24,7 @@ Eigen::MatrixXd fill(Matrix& matrix, std::size_t n, std::size_t seed) {
       Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
   matrix.reset(n);
   const std::int64_t blocks = matrix.block_count();
-#pragma omp parallel for schedule(static)
-  for (std::int64_t b = 0; b < blocks; ++b) {
+  silt::parallel::for_each(blocks, [&](std::int64_t b) {
     auto& block = matrix.block(b);
     for (std::size_t i = block.first; i < block.last; ++i) {
       matrix.diagonal[i] = 10.0 + static_cast<double>(i);
@@ -33,7 +33,7 @@ Eigen::MatrixXd fill(Matrix& matrix, std::size_t n, std::size_t seed) {
                   1.0 / (1.0 + static_cast<double>(i + k)));
       block.end_row();
     }
-  }
+  });
   for (std::size_t i = 0; i < n; ++i) {
     const auto r = static_cast<Eigen::Index>(i);
     dense(r, r) = 10.0 + static_cast<double>(i);

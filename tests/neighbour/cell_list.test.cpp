@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <limits>
 #include <random>
+#include <silt/core/parallel.hpp>
 #include <silt/neighbour/brute_force.hpp>
 #include <silt/neighbour/cell_list.hpp>
 #include <silt/neighbour/permutation.hpp>
@@ -244,12 +245,15 @@ TEST_CASE("CellList neighbour visits agree between serial and OpenMP loops", "[n
   std::vector<Index> serial(x.size()), parallel(x.size());
   for (std::int64_t i = 0; i < n; ++i)
     cells.for_each_neighbour(Index(i), x, [&](Index, const Vec<2, float>&, float) { ++serial[i]; });
-#ifdef _OPENMP
-#pragma omp parallel for
-#endif
-  for (std::int64_t i = 0; i < n; ++i)
+  const int previous = silt::parallel::thread_count();
+  silt::parallel::set_thread_count(2);
+  silt::parallel::set_benching(false);
+  silt::parallel::for_each(n, [&](std::int64_t i) {
     cells.for_each_neighbour(Index(i), x,
                              [&](Index, const Vec<2, float>&, float) { ++parallel[i]; });
+  });
+  silt::parallel::set_benching(true);
+  silt::parallel::set_thread_count(previous);
   CHECK(serial == parallel);
 }
 

@@ -14,7 +14,7 @@
 #include "support/errors.hpp"
 
 #ifdef _OPENMP
-#include <omp.h>
+#include <silt/core/parallel.hpp>
 #endif
 
 #include "support/skip.hpp"
@@ -109,25 +109,21 @@ std::vector<unsigned char> dam_break_positions(int steps, double neighbour_skin 
 
 template <class Solver>
 void check_thread_independence() {
-#ifdef _OPENMP
-  const int previous = omp_get_max_threads();
-  omp_set_dynamic(0);
+  const int previous = silt::parallel::thread_count();
   // Five steps are ten force evaluations: a race or a thread-order-dependent sum would change
-  // low bits in the first one. (Few steps also keep the test fast where libgomp's spinning
-  // threads compete with other load for two cores.)
+  // low bits in the first one.
   constexpr int steps = 5;
-  omp_set_num_threads(1);
+  silt::parallel::set_thread_count(1);
   const auto one = dam_break_positions<Solver>(steps);
-  omp_set_num_threads(2);
-  REQUIRE(omp_get_max_threads() == 2);
+  silt::parallel::set_thread_count(2);
+  silt::parallel::set_benching(false);  // both threads on every loop, even on a loaded machine
+  REQUIRE(silt::parallel::thread_count() == 2);
   const auto two = dam_break_positions<Solver>(steps);
-  omp_set_num_threads(previous);
+  silt::parallel::set_benching(true);
+  silt::parallel::set_thread_count(previous);
   REQUIRE(one.size() == two.size());
   // The promise is exact reproducibility, so the comparison is bitwise, not approximate.
   CHECK(std::memcmp(one.data(), two.data(), one.size()) == 0);
-#else
-  SILT_SKIP("built without OpenMP: nothing to compare");
-#endif
 }
 
 /// The neighbour list's skin is a speed knob only: a skin of 0 (the list refilled before every

@@ -5,10 +5,6 @@
 /// --version, usage text, and a main() wrapper that turns errors into exit codes.
 #pragma once
 
-#ifdef _OPENMP
-#include <omp.h>
-#endif
-
 #include <algorithm>
 #include <charconv>
 #include <climits>
@@ -19,6 +15,7 @@
 #include <functional>
 #include <limits>
 #include <silt/core/number_text.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/io/vtk.hpp>
 #include <silt/version.hpp>
 #include <silt/viscous_stage/explicit.hpp>
@@ -32,15 +29,9 @@
 
 namespace silt::app {
 
-/// The thread count used when --threads is not given: omp_get_max_threads() (the hardware
-/// threads, or OMP_NUM_THREADS when set) with OpenMP, 1 without.
-inline int default_thread_count() {
-#ifdef _OPENMP
-  return std::max(1, omp_get_max_threads());
-#else
-  return 1;
-#endif
-}
+/// The thread count used when --threads is not given: silt::parallel's team size
+/// (SILT_NUM_THREADS, else OMP_NUM_THREADS, else the hardware threads).
+inline int default_thread_count() { return parallel::thread_count(); }
 
 /// The flags every example has; an example passes its own defaults to CommandLine.
 struct RunOptions {
@@ -48,7 +39,7 @@ struct RunOptions {
   double dx = 0.0;                    ///< --dx <m>: initial particle spacing (> 0)
   double t_end = 0.0;                 ///< --t-end <s>: simulated end time (> 0)
   std::filesystem::path out = "out";  ///< --out <dir>: output folder (non-empty)
-  int threads = default_thread_count();  ///< --threads <n>: OpenMP threads (>= 1)
+  int threads = default_thread_count();  ///< --threads <n>: threads (>= 1)
   double frames_every = 0.0;  ///< --frames-every <s>: simulated time between frames (0 = none)
   /// --frame-encoding raw|base64|zlib: how frames store their arrays (zlib with SILT_WITH_ZLIB)
   io::VtkEncoding frame_encoding = io::VtkEncoding::appended_raw;
@@ -223,7 +214,7 @@ inline CommandLine::CommandLine(std::string program, std::string description, Ru
          run_.out = std::filesystem::path(value);
        }});
   if (run_.out.empty()) throw std::invalid_argument("CommandLine: default of --out is empty");
-  add_option("--threads", run_.threads, "OpenMP threads", 1, INT_MAX);
+  add_option("--threads", run_.threads, "threads", 1, INT_MAX);
   add_option("--frames-every", run_.frames_every,
              "simulated time between ParaView frames [s], 0 for none", Range::at_least(0));
   std::string encodings, encoding_default;
@@ -471,12 +462,10 @@ inline int guarded_main(std::string_view program, const std::function<int()>& bo
   }
 }
 
-/// Sets the number of OpenMP threads (>= 1); without OpenMP it only checks the value.
+/// Sets silt::parallel's team size (>= 1).
 inline void set_thread_count(int threads) {
   if (threads < 1) throw std::invalid_argument("thread count must be >= 1");
-#ifdef _OPENMP
-  omp_set_num_threads(threads);
-#endif
+  parallel::set_thread_count(threads);
 }
 
 /// The viscous-stage flags of the examples: --viscous-stage implicit|explicit into `stage`

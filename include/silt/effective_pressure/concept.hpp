@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/parallel.hpp>
 #include <type_traits>
 
 namespace silt {
@@ -55,14 +56,13 @@ void subtract_pore_pressure(Particles& particles, const Materials& materials,
   auto& p_eff = particles.template get<field::EffectivePressure>();
   using Scalar = std::decay_t<decltype(p[0])>;
   const auto n = static_cast<std::int64_t>(particles.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
+  parallel::for_each(n, [&](std::int64_t ii) {
     const auto i = static_cast<Index>(ii);
     p_eff[i] = materials.phase_of(i, particles) == Materials::skeleton_phase &&
                        kind[i] == field::Kind::fluid
                    ? p[i] - pore_pressure(i)
                    : Scalar(0);
-  }
+  });
 }
 
 }  // namespace effective_pressure

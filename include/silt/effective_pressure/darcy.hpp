@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <silt/core/fields.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/simulation_error.hpp>
 #include <silt/core/types.hpp>
 #include <silt/core/validate.hpp>
@@ -102,18 +103,17 @@ class DarcySolve {
     while (report.newton_iterations < max_newton_iterations) {
       ++report.newton_iterations;
       const auto count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
-      for (std::int64_t ii = 0; ii < count; ++ii) {
+      parallel::for_each(count, [&](std::int64_t ii) {
         const auto i = static_cast<std::size_t>(ii);
         if (!unknown_[i]) {
           diagonal_[i] = 1.0;
           b_[i][0] = 0.0;
-          continue;
+          return;
         }
         const auto [s, ds] = source(static_cast<Index>(i), static_cast<Scalar>(x_[i][0]));
         diagonal_[i] = matrix_.diagonal[i] + volume_[i] * ds;
         b_[i][0] = volume_[i] * (ds * x_[i][0] - s);
-      }
+      });
       previous_ = x_;
       const auto linear = linear::conjugate_gradient<1, double>(
           [&](std::span<const Vec<1, double>> in, std::span<Vec<1, double>> out) {
@@ -202,10 +202,9 @@ class DarcySolve {
     unknown_.assign(n, 0);
     surface_.assign(n, 0);
     const auto count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t ii = 0; ii < count; ++ii) {
+    parallel::for_each(count, [&](std::int64_t ii) {
       const auto i = static_cast<Index>(ii);
-      if (!skeleton(i)) continue;
+      if (!skeleton(i)) return;
       double support = volume_[static_cast<std::size_t>(i)] * kernel.value(Scalar(0));
       system.neighbours().for_each_neighbour(
           i, positions, [&](Index j, const VecType&, Scalar r_sq) {
@@ -215,7 +214,7 @@ class DarcySolve {
       const bool inside = support >= surface_support;
       unknown_[static_cast<std::size_t>(i)] = inside ? 1 : 0;
       surface_[static_cast<std::size_t>(i)] = inside ? 0 : 1;
-    }
+    });
   }
 
   /// The V_i-scaled operator A: off-diagonal entries between unknowns, diagonal with the
@@ -229,8 +228,7 @@ class DarcySolve {
     using Scalar = typename System::scalar_type;
     const std::span<const VecType> positions(x.data(), x.size());
     matrix_.reset(n);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t b = 0; b < matrix_.block_count(); ++b) {
+    parallel::for_each(matrix_.block_count(), [&](std::int64_t b) {
       auto& block = matrix_.block(b);
       for (std::size_t i = block.first; i < block.last; ++i) {
         double diagonal = 0;
@@ -254,7 +252,7 @@ class DarcySolve {
         matrix_.diagonal[i] = unknown_[i] ? diagonal : 1.0;
         block.end_row();
       }
-    }
+    });
   }
 
   /// Whether skeleton particle i was left out of the unknowns for its thin support.

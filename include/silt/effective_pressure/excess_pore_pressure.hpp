@@ -10,6 +10,7 @@
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
 #include <silt/core/integrated.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 #include <silt/effective_pressure/concept.hpp>
 #include <silt/effective_pressure/darcy.hpp>
@@ -77,13 +78,12 @@ class ExcessPorePressure {
     auto& p_drained = particles.template get<field::DrainedEffectivePressure>();
     const auto& p_e = particles.template get<field::ExcessPorePressure>();
     const auto n = static_cast<std::int64_t>(particles.size());
-#pragma omp parallel for schedule(static)
-    for (std::int64_t ii = 0; ii < n; ++ii) {
+    parallel::for_each(n, [&](std::int64_t ii) {
       const auto i = static_cast<std::size_t>(ii);
       p_drained[i] = p_eff[i];
       if (is_skeleton(static_cast<Index>(i), particles, materials))
         p_eff[i] = std::max(p_drained[i] - p_e[i], Scalar(0));
-    }
+    });
   }
 
   /// After the gradient pass: p_e from the Darcy problem with this pass's |gamma_dot|, and
@@ -132,17 +132,16 @@ class ExcessPorePressure {
         },
         std::span<Scalar>(p_e.data(), p_e.size()));
     const auto count = static_cast<std::int64_t>(n);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t ii = 0; ii < count; ++ii) {
+    parallel::for_each(count, [&](std::int64_t ii) {
       const auto i = static_cast<Index>(ii);
       if (!skeleton(i)) {
         rate[i] = Scalar(0);
-        continue;
+        return;
       }
       const auto s = state(i, p_e[i]);
       rate[i] = -phi[i] * rheology.dilation_rate(s);
       p_eff[i] = s.pressure;
-    }
+    });
   }
 
   /// The last Darcy solve's report.

@@ -7,6 +7,7 @@
 #include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/integrator/concept.hpp>
 
 namespace silt::integrator {
@@ -38,24 +39,22 @@ struct PredictorCorrector {
 
     const Scalar dt = system.evaluate_rates();
     const Scalar half = Scalar(0.5) * dt;
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
+    parallel::for_each(n, [&](std::int64_t i) {
       x0[i] = x[i];
       start_and_advance<Integrated>(p, static_cast<std::size_t>(i), half);
-    }
+    });
     system.solve_implicit(half);  // an implicit viscous stage, before positions move
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) x[i] = x0[i] + half * v0[i];
+    parallel::for_each(n, [&](std::int64_t i) { x[i] = x0[i] + half * v0[i]; });
     system.end_stage();
 
     system.evaluate_rates();
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i)
+    parallel::for_each(n, [&](std::int64_t i) {
       advance_from_start<Integrated>(p, static_cast<std::size_t>(i), dt);
+    });
     system.solve_implicit(dt);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i)
-      x[i] = x0[i] + half * (v0[i] + v[i]);  // = 2 x^{n+1/2} - x^n, x^{n+1/2} with the mean v
+    parallel::for_each(n, [&](std::int64_t i) {
+      x[i] = x0[i] + half * (v0[i] + v[i]);
+    });  // = 2 x^{n+1/2} - x^n, x^{n+1/2} with the mean v
     system.end_stage();
     return dt;
   }

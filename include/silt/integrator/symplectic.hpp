@@ -7,6 +7,7 @@
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
 #include <silt/core/integrated.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/integrator/concept.hpp>
 #include <type_traits>
 
@@ -35,17 +36,15 @@ struct Symplectic {
 
     const Scalar dt = system.evaluate_rates();
     const Scalar half = Scalar(0.5) * dt;
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i)
+    parallel::for_each(n, [&](std::int64_t i) {
       start_and_advance<Integrated>(p, static_cast<std::size_t>(i), half);
+    });
     system.solve_implicit(half);  // an implicit viscous stage, before positions move
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) x[i] += half * v0[i];
+    parallel::for_each(n, [&](std::int64_t i) { x[i] += half * v0[i]; });
     system.end_stage();
 
     system.evaluate_rates();
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
+    parallel::for_each(n, [&](std::int64_t i) {
       integrated_for_each(Integrated{}, [&](auto f) {
         using F = decltype(f);
         auto& value = p.template get<typename F::field>();
@@ -58,10 +57,9 @@ struct Symplectic {
           value[i] = start[i] + dt * rate[i];
         }
       });
-    }
+    });
     system.solve_implicit(dt);
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) x[i] += half * v[i];
+    parallel::for_each(n, [&](std::int64_t i) { x[i] += half * v[i]; });
     system.end_stage();
     return dt;
   }

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 #include <span>
 #include <vector>
@@ -23,12 +24,11 @@ template <int Dim, class Term>
   constexpr std::int64_t block = 256;
   const std::int64_t blocks = (n + block - 1) / block;
   std::vector<Sum> partial(static_cast<std::size_t>(blocks), Sum::Zero());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t b = 0; b < blocks; ++b) {
+  parallel::for_each(blocks, [&](std::int64_t b) {
     Sum sum = Sum::Zero();
     for (std::int64_t i = b * block; i < std::min(n, (b + 1) * block); ++i) sum += term(i);
     partial[static_cast<std::size_t>(b)] = sum;
-  }
+  });
   Sum total = Sum::Zero();
   for (const Sum& sum : partial) total += sum;
   return total;
@@ -88,12 +88,11 @@ SolveReport conjugate_gradient(const Apply& apply, std::span<const Scalar> diago
     return report;
   }
   apply(std::span<const VecType>(x.data(), x.size()), std::span<VecType>(q));
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
+  parallel::for_each(n, [&](std::int64_t i) {
     r[i] = b[i] - q[i];
     z[i] = r[i] / diagonal[i];
     p[i] = z[i];
-  }
+  });
   Sum rz = dot(r, z);
   while (true) {
     report.residual = std::sqrt(dot(r, r).sum()) / b_norm;
@@ -104,18 +103,16 @@ SolveReport conjugate_gradient(const Apply& apply, std::span<const Scalar> diago
     apply(std::span<const VecType>(p), std::span<VecType>(q));
     const Sum pq = dot(p, q);
     const VecType alpha = (pq > 0).select(rz / pq, Sum::Zero()).template cast<Scalar>().matrix();
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
+    parallel::for_each(n, [&](std::int64_t i) {
       x[i] += alpha.cwiseProduct(p[i]);
       r[i] -= alpha.cwiseProduct(q[i]);
       z[i] = r[i] / diagonal[i];
-    }
+    });
     const Sum rz_next = dot(r, z);
     const VecType beta =
         (rz > 0).select(rz_next / rz, Sum::Zero()).template cast<Scalar>().matrix();
     rz = rz_next;
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) p[i] = z[i] + beta.cwiseProduct(p[i]);
+    parallel::for_each(n, [&](std::int64_t i) { p[i] = z[i] + beta.cwiseProduct(p[i]); });
   }
 }
 

@@ -8,6 +8,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 #include <span>
 #include <vector>
@@ -20,15 +21,14 @@ namespace silt::linear {
 /// every buffer, so once warm it does not allocate. Use:
 /// ```cpp
 /// matrix.reset(n);
-/// #pragma omp parallel for
-/// for (std::int64_t b = 0; b < matrix.block_count(); ++b) {
+/// parallel::for_each(matrix.block_count(), [&](std::int64_t b) {  // silt/core/parallel.hpp
 ///   auto& block = matrix.block(b);
 ///   for (std::size_t i = block.first; i < block.last; ++i) {
 ///     matrix.diagonal[i] = d_i;
 ///     block.add(j, w_ij);  // for each entry of row i, in any fixed order
 ///     block.end_row();
 ///   }
-/// }
+/// });
 /// matrix.multiply(in, out);
 /// ```
 template <int Dim, class Scalar>
@@ -78,8 +78,7 @@ class RowBlocks {
   /// CG's time.
   void multiply(std::span<const VecType> in, std::span<VecType> out) const {
     const std::int64_t blocks = block_count();
-#pragma omp parallel for schedule(static)
-    for (std::int64_t b = 0; b < blocks; ++b) {
+    parallel::for_each(blocks, [&](std::int64_t b) {
       const Block& block = blocks_[static_cast<std::size_t>(b)];
       const Index* column = block.column.data();
       const Scalar* weight = block.weight.data();
@@ -94,7 +93,7 @@ class RowBlocks {
         for (int k = 0; e < end; ++e, ++k) sum[k] += weight[e] * in[column[e]];
         out[i] = diagonal[i] * in[i] - ((sum[0] + sum[1]) + (sum[2] + sum[3]));
       }
-    }
+    });
   }
 
  private:

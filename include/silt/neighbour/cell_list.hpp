@@ -27,9 +27,9 @@ namespace silt::neighbour {
 /// CellList<2, double> cells({domain, support_radius, {true, false}});
 /// cells.build(x, order);                    // counting sort into cells
 /// apply_permutation(x, order, buffer);      // ... and to every other particle field
-/// #pragma omp parallel for
-/// for (Index i = 0; i < n; ++i)
+/// parallel::for_each(n, [&](std::int64_t i) {  // silt/core/parallel.hpp
 ///   cells.for_each_neighbour(i, x, [&](Index j, const Vec<2, double>& r_ij, double r_sq) {});
+/// });
 /// ```
 template <int Dim, class Scalar>
 requires SupportedDim<Dim> && SupportedScalar<Scalar>

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <silt/core/detail/always_inline.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 #include <silt/neighbour/cell_list.hpp>
 #include <silt/neighbour/permutation.hpp>
@@ -72,25 +73,22 @@ class Neighbours {
   /// (value-initialised); the threads' Locals are merged with combine(a, b) and returned.
   template <class Local, class Visit, class Combine>
   Local for_each_pair(std::span<const VecT> positions, Visit&& visit, Combine&& combine) const {
-    Local total{};
     const auto slabs = static_cast<std::int64_t>(cells_.slab_count());
-#pragma omp parallel
-    {
-      Local local{};
-      for (int colour = 0; colour < Grid::slab_colours; ++colour) {
-#pragma omp for schedule(dynamic, 1)
-        for (std::int64_t s = 0; s < slabs; ++s) {
-          if (cells_.slab_colour(static_cast<Index>(s)) != colour) continue;
-          const Index last = cells_.slab_begin(static_cast<Index>(s + 1));
-          for (Index i = cells_.slab_begin(static_cast<Index>(s)); i < last; ++i)
-            visit(local, i, [&](auto&& f) SILT_ALWAYS_INLINE_LAMBDA {
-              cells_.for_each_later_neighbour(i, positions, f);
-            });
-        }
-      }
-#pragma omp critical(silt_neighbours_for_each_pair)
-      total = combine(total, local);
-    }
+    std::vector<Local> locals(static_cast<std::size_t>(parallel::thread_count()), Local{});
+    for (int colour = 0; colour < Grid::slab_colours; ++colour)
+      parallel::for_each_dynamic(slabs, [&](std::int64_t s, int member) {
+        if (cells_.slab_colour(static_cast<Index>(s)) != colour) return;
+        // A copy on this member's stack: the pair loop may keep it in registers.
+        Local local = locals[static_cast<std::size_t>(member)];
+        const Index last = cells_.slab_begin(static_cast<Index>(s + 1));
+        for (Index i = cells_.slab_begin(static_cast<Index>(s)); i < last; ++i)
+          visit(local, i, [&](auto&& f) SILT_ALWAYS_INLINE_LAMBDA {
+            cells_.for_each_later_neighbour(i, positions, f);
+          });
+        locals[static_cast<std::size_t>(member)] = local;
+      });
+    Local total{};
+    for (const Local& local : locals) total = combine(total, local);
     return total;
   }
 

@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <new>
+#include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 #include <span>
 #include <stdexcept>
@@ -47,10 +48,8 @@ void apply_permutation(std::vector<T, Allocator>& field, std::span<const Index> 
         " must equal field.size() = " + std::to_string(field.size()));
   T* scratch = buffer.storage<T>(order.size());
   const auto count = static_cast<std::int64_t>(order.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t k = 0; k < count; ++k) new (scratch + k) T(field[order[k]]);
-#pragma omp parallel for schedule(static)
-  for (std::int64_t k = 0; k < count; ++k) field[k] = scratch[k];
+  parallel::for_each(count, [&](std::int64_t k) { new (scratch + k) T(field[order[k]]); });
+  parallel::for_each(count, [&](std::int64_t k) { field[k] = scratch[k]; });
 }
 
 }  // namespace silt::neighbour

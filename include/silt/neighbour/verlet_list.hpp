@@ -9,15 +9,13 @@
 #include <cstdint>
 #include <limits>
 #include <silt/core/detail/always_inline.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 #include <silt/neighbour/cell_list.hpp>
 #include <silt/neighbour/detail/scan.hpp>
 #include <span>
 #include <stdexcept>
 #include <vector>
-#ifdef _OPENMP
-#include <omp.h>
-#endif
 
 namespace silt::neighbour {
 
@@ -60,51 +58,42 @@ class VerletList {
     first_.resize(n);
     count_.resize(n);
     wraps_.resize(n);
-#ifdef _OPENMP
-    const int threads = omp_get_max_threads();
-#else
-    const int threads = 1;
-#endif
+    const int threads = parallel::thread_count();
     if (chunks_.size() < static_cast<std::size_t>(threads)) chunks_.resize(threads);
     const VecT* x = positions.data();
-#pragma omp parallel num_threads(threads)
-    {
-#ifdef _OPENMP
-      const auto t = static_cast<std::uint64_t>(omp_get_thread_num());
-      const auto team = static_cast<std::uint64_t>(omp_get_num_threads());
-#else
-      const std::uint64_t t = 0, team = 1;
-#endif
-      const auto first = static_cast<Index>(n * t / team);
-      const auto last = static_cast<Index>(n * (t + 1) / team);
-      std::vector<Index>& chunk = chunks_[t];
-      std::size_t used = 0;
-      for (Index i = first; i < last; ++i) {
-        const std::size_t start = used;
-        const auto c = cells.candidate_ranges(i);
-        const VecT xi = x[i];
-        bool wraps = false;
-        for (int r = 0; r < c.count; ++r) {
-          const detail::CandidateRange& range = c.ranges[r];
-          const std::size_t needed = used + (range.end - range.begin);
-          if (chunk.size() < needed) {  // grow by a quarter: the buffer is kept
-            if (chunk.capacity() < needed) chunk.reserve(needed + needed / 4);
-            chunk.resize(chunk.capacity());
+    parallel::for_each_share(
+        static_cast<std::int64_t>(n), [&](std::int64_t first_i, std::int64_t last_i, int member) {
+          const auto t = static_cast<std::uint64_t>(member);
+          const auto first = static_cast<Index>(first_i);
+          const auto last = static_cast<Index>(last_i);
+          std::vector<Index>& chunk = chunks_[t];
+          std::size_t used = 0;
+          for (Index i = first; i < last; ++i) {
+            const std::size_t start = used;
+            const auto c = cells.candidate_ranges(i);
+            const VecT xi = x[i];
+            bool wraps = false;
+            for (int r = 0; r < c.count; ++r) {
+              const detail::CandidateRange& range = c.ranges[r];
+              const std::size_t needed = used + (range.end - range.begin);
+              if (chunk.size() < needed) {  // grow by a quarter: the buffer is kept
+                if (chunk.capacity() < needed) chunk.reserve(needed + needed / 4);
+                chunk.resize(chunk.capacity());
+              }
+              const Index flag = range.min_image ? min_image_bit : 0;
+              // Branch-free, as in detail::scan_ranges: written always, kept if inside.
+              for (Index j = range.begin; j < range.end; ++j) {
+                const VecT d = range.min_image ? offset_min_image(xi, x[j]) : VecT(xi - x[j]);
+                chunk[used] = j | flag;
+                used += static_cast<std::size_t>(d.squaredNorm() < list_radius_sq);
+              }
+              wraps = wraps || range.min_image;
+            }
+            first_[i] = (t << offset_bits) | start;
+            count_[i] = static_cast<Index>(used - start);
+            wraps_[i] = wraps;
           }
-          const Index flag = range.min_image ? min_image_bit : 0;
-          // Branch-free, as in detail::scan_ranges: written always, kept if inside.
-          for (Index j = range.begin; j < range.end; ++j) {
-            const VecT d = range.min_image ? offset_min_image(xi, x[j]) : VecT(xi - x[j]);
-            chunk[used] = j | flag;
-            used += static_cast<std::size_t>(d.squaredNorm() < list_radius_sq);
-          }
-          wraps = wraps || range.min_image;
-        }
-        first_[i] = (t << offset_bits) | start;
-        count_[i] = static_cast<Index>(used - start);
-        wraps_[i] = wraps;
-      }
-    }
+        });
   }
 
   /// Whether every particle still lies within skin / 2 of where it was at the last fill (and
@@ -112,10 +101,12 @@ class VerletList {
   [[nodiscard]] bool valid(std::span<const VecT> positions) const {
     if (positions.size() != anchor_.size() || first_.size() != anchor_.size()) return false;
     const auto n = static_cast<std::int64_t>(positions.size());
-    Scalar max_sq = 0;
-#pragma omp parallel for schedule(static) reduction(max : max_sq)
-    for (std::int64_t i = 0; i < n; ++i)
-      max_sq = std::max(max_sq, offset_min_image(positions[i], anchor_[i]).squaredNorm());
+    const Scalar max_sq = parallel::reduce(
+        n, Scalar(0),
+        [&](std::int64_t i, Scalar& max) {
+          max = std::max(max, offset_min_image(positions[i], anchor_[i]).squaredNorm());
+        },
+        [](Scalar left, Scalar right) { return std::max(left, right); });
     return max_sq <= half_skin_sq_;
   }
 

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <limits>
 #include <silt/core/fields.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/simulation_error.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -28,6 +29,10 @@ template <class T>
     return value.allFinite();
 }
 
+namespace detail {
+inline std::int64_t min_index(std::int64_t a, std::int64_t b) { return std::min(a, b); }
+}  // namespace detail
+
 /// Finds the first particle (in storage order) whose position, velocity or density is not
 /// finite; throws SimulationError naming it. One parallel pass; the error path is serial.
 template <class Particles>
@@ -36,11 +41,13 @@ void check_finite_state(const Particles& particles, std::size_t step, double tim
   const auto& v = particles.template get<field::Velocity>();
   const auto& rho = particles.template get<field::Density>();
   const auto n = static_cast<std::int64_t>(particles.size());
-  std::int64_t first_bad = n;
-#pragma omp parallel for schedule(static) reduction(min : first_bad)
-  for (std::int64_t i = 0; i < n; ++i)
-    if (!(all_finite(x[i]) && all_finite(v[i]) && all_finite(rho[i])))
-      first_bad = std::min(first_bad, i);
+  const std::int64_t first_bad = parallel::reduce(
+      n, n,
+      [&](std::int64_t i, std::int64_t& first) {
+        if (!(all_finite(x[i]) && all_finite(v[i]) && all_finite(rho[i])))
+          first = std::min(first, i);
+      },
+      detail::min_index);
   if (first_bad == n) return;
   const auto i = static_cast<std::size_t>(first_bad);
   const char* what = !all_finite(x[i])   ? field::Position::name
@@ -72,13 +79,14 @@ void check_inside_domain(const Particles& particles, const Box& domain,
     if (!open_upper[d] && x[i][d] > domain.upper[d]) return 1;
     return 0;
   };
-  std::int64_t first_bad = n;
-#pragma omp parallel for schedule(static) reduction(min : first_bad)
-  for (std::int64_t i = 0; i < n; ++i) {
-    if (kind[i] != field::Kind::fluid) continue;
-    for (int d = 0; d < static_cast<int>(Dim); ++d)
-      if (outside(i, d) != 0) first_bad = std::min(first_bad, i);
-  }
+  const std::int64_t first_bad = parallel::reduce(
+      n, n,
+      [&](std::int64_t i, std::int64_t& first) {
+        if (kind[i] != field::Kind::fluid) return;
+        for (int d = 0; d < static_cast<int>(Dim); ++d)
+          if (outside(i, d) != 0) first = std::min(first, i);
+      },
+      detail::min_index);
   if (first_bad == n) return;
   const auto i = first_bad;
   int axis = 0;

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <silt/core/pair.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/initial/hydrostatic.hpp>
 #include <silt/neighbour/neighbours.hpp>
 #include <silt/phase/concept.hpp>
@@ -314,8 +315,8 @@ class Solver {
   /// then the effective pressure.
   void prepare() {
     const auto n = static_cast<std::int64_t>(particles_.size());
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) materials_.prepare(static_cast<Index>(i), particles_);
+    parallel::for_each(
+        n, [&](std::int64_t i) { materials_.prepare(static_cast<Index>(i), particles_); });
     if constexpr (EffectivePressure::enabled)
       effective_.update(particles_, materials_, domain(),
                         static_cast<Scalar>(config_.particle_spacing),

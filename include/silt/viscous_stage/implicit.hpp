@@ -11,6 +11,7 @@
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
 #include <silt/core/pair.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/simulation_error.hpp>
 #include <silt/core/validate.hpp>
 #include <silt/linear/conjugate_gradient.hpp>
@@ -88,13 +89,13 @@ struct Implicit {
     for (int pass = 0; pass <= picard_iterations; ++pass) {
       if (pass > 0) system.evaluate_gradients();  // eta from the solved velocity
       assemble(system, workspace, dt);
-#pragma omp parallel for schedule(static)
-      for (std::int64_t i = 0; i < n; ++i) {  // warm start: the last solve's viscous acceleration
-        if (kind[i] == field::Kind::fluid)
-          v[i] = workspace.predicted[i] + dt * a_viscous[i];
-        else
-          v[i].setZero();  // boundary rows are the identity with a zero right-hand side
-      }
+      parallel::for_each(
+          n, [&](std::int64_t i) {  // warm start: the last solve's viscous acceleration
+            if (kind[i] == field::Kind::fluid)
+              v[i] = workspace.predicted[i] + dt * a_viscous[i];
+            else
+              v[i].setZero();  // boundary rows are the identity with a zero right-hand side
+          });
       const auto report = linear::conjugate_gradient<Dim, Scalar>(
           [&](std::span<const Vec<Dim, Scalar>> in, std::span<Vec<Dim, Scalar>> out) {
             workspace.matrix.multiply(in, out);
@@ -102,9 +103,10 @@ struct Implicit {
           std::span<const Scalar>(workspace.matrix.diagonal),
           std::span<const Vec<Dim, Scalar>>(workspace.rhs), std::span<Vec<Dim, Scalar>>(v),
           tolerance, max_iterations, workspace.work);
-#pragma omp parallel for schedule(static)
-      for (std::int64_t i = 0; i < n; ++i)  // boundary particles keep their prescribed velocity
-        if (kind[i] != field::Kind::fluid) v[i] = workspace.predicted[i];
+      parallel::for_each(n,
+                         [&](std::int64_t i) {  // boundary particles keep their prescribed velocity
+                           if (kind[i] != field::Kind::fluid) v[i] = workspace.predicted[i];
+                         });
       auto& statistics = workspace.statistics;
       ++statistics.solves;
       statistics.iterations += static_cast<std::size_t>(report.iterations);
@@ -120,9 +122,9 @@ struct Implicit {
         throw SimulationError(message.str());
       }
     }
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i)
+    parallel::for_each(n, [&](std::int64_t i) {
       if (kind[i] == field::Kind::fluid) a_viscous[i] = (v[i] - workspace.predicted[i]) / dt;
+    });
   }
 
   void validate() const {
@@ -157,8 +159,7 @@ struct Implicit {
     matrix.reset(particles.size());
     workspace.rhs.resize(particles.size());
     const std::int64_t blocks = matrix.block_count();
-#pragma omp parallel for schedule(static)
-    for (std::int64_t b = 0; b < blocks; ++b) {
+    parallel::for_each(blocks, [&](std::int64_t b) {
       auto& block = matrix.block(b);
       for (auto i = static_cast<Index>(block.first); i < block.last; ++i) {
         if (!is_fluid(i)) {
@@ -189,7 +190,7 @@ struct Implicit {
         matrix.diagonal[i] = diagonal;
         workspace.rhs[i] = rhs;
       }
-    }
+    });
   }
 };
 

@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <silt/core/fields.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 #include <silt/neighbour/cell_list.hpp>
 #include <silt/scene/scene.hpp>
@@ -45,13 +46,12 @@ void end_stage(Particles& particles, const Neighbours& neighbours, const Boundar
   const auto n = static_cast<std::int64_t>(particles.size());
   const bool any_periodic =
       std::any_of(config.periodic.begin(), config.periodic.end(), [](bool p) { return p; });
-#pragma omp parallel for schedule(static)
-  for (std::int64_t i = 0; i < n; ++i) {
+  parallel::for_each(n, [&](std::int64_t i) {
     if (any_periodic) x[i] = neighbours.wrap(x[i]);
     if constexpr (requires { boundary.correct_density(rest_density, rest_density); }) {
       if (kind[i] == field::Kind::boundary) rho[i] = boundary.correct_density(rho[i], rest_density);
     }
-  }
+  });
 }
 
 /// Removes the fluid particles beyond an open face of `domain` (SolverConfig::open_lower,

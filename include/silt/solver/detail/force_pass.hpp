@@ -11,6 +11,7 @@
 #include <silt/core/detail/always_inline.hpp>
 #include <silt/core/fields.hpp>
 #include <silt/core/pair.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 #include <silt/integrator/time_step.hpp>
 #include <span>
@@ -117,11 +118,10 @@ typename System::scalar_type force_pass(System& system) {
     if (acc_norm > 0) min_dt = std::min(min_dt, time_step::force_bound(h, acc_norm));
   };
   if constexpr (System::symmetric_force_pass) {
-#pragma omp parallel for schedule(static)
-    for (std::int64_t i = 0; i < n; ++i) {
+    parallel::for_each(n, [&](std::int64_t i) {
       a[i].setZero();
       drho[i] = 0;
-    }
+    });
     // The largest |mu_ij| of each material's particles: the bound of material p is
     // h / (c_p + its largest |mu_ij|).
     using MaxMu = std::array<Scalar, System::Materials::count>;
@@ -154,47 +154,58 @@ typename System::scalar_type force_pass(System& system) {
             left[phase] = std::max(left[phase], right[phase]);
           return left;
         });
-#pragma omp parallel for schedule(static) reduction(min : min_dt_force)
-    for (std::int64_t ii = 0; ii < n; ++ii) {
-      const auto i = static_cast<Index>(ii);
-      if (!is_fluid(i)) {
-        a[i].setZero();
-        continue;
-      }
-      add_gravity(i, constants[materials.phase_of(i, particles)], min_dt_force);
-    }
+    min_dt_force = parallel::reduce(
+        n, min_dt_force,
+        [&](std::int64_t ii, Scalar& min_dt) {
+          const auto i = static_cast<Index>(ii);
+          if (!is_fluid(i)) {
+            a[i].setZero();
+            return;
+          }
+          add_gravity(i, constants[materials.phase_of(i, particles)], min_dt);
+        },
+        [](Scalar left, Scalar right) { return std::min(left, right); });
     for (std::size_t phase = 0; phase < max_mu.size(); ++phase)
       min_dt_acoustic =
           std::min(min_dt_acoustic,
                    time_step::acoustic_bound(h, constants[phase].sound_speed, max_mu[phase]));
   } else {
     const auto& neighbours = system.neighbours();
-#pragma omp parallel for schedule(static) reduction(min : min_dt_force, min_dt_acoustic)
-    for (std::int64_t ii = 0; ii < n; ++ii) {
-      const auto i = static_cast<Index>(ii);
-      const bool fluid_i = is_fluid(i);
-      const auto& k = constants[materials.phase_of(i, particles)];
-      if (!fluid_i && !System::Boundary::in_sph_sums) {
-        a[i].setZero();
-        drho[i] = 0;
-        continue;
-      }
-      Sums sums;
-      neighbours.for_each_neighbour(i, positions, [&](Index j, const VecType& r_ij, Scalar r_sq) {
-        const bool fluid_j = is_fluid(j);
-        if (!fluid_i && !fluid_j) return;  // wall-wall pairs carry no physics
-        Rates::add(system, i, j, fluid_i, fluid_j, r_ij, r_sq, gradient(r_ij, r_sq), k, sums);
-      });
-      drho[i] = sums.drho;
-      if (!fluid_i) {
-        a[i].setZero();
-        continue;
-      }
-      a[i] = sums.acc;
-      add_gravity(i, k, min_dt_force);
-      min_dt_acoustic =
-          std::min(min_dt_acoustic, time_step::acoustic_bound(h, k.sound_speed, sums.max_mu));
-    }
+    using Bounds = std::array<Scalar, 2>;  // min_dt_force, min_dt_acoustic
+    const Bounds bounds = parallel::reduce(
+        n, Bounds{min_dt_force, min_dt_acoustic},
+        [&](std::int64_t ii, Bounds& bound) {
+          const auto i = static_cast<Index>(ii);
+          const bool fluid_i = is_fluid(i);
+          const auto& k = constants[materials.phase_of(i, particles)];
+          if (!fluid_i && !System::Boundary::in_sph_sums) {
+            a[i].setZero();
+            drho[i] = 0;
+            return;
+          }
+          Sums sums;
+          neighbours.for_each_neighbour(i, positions,
+                                        [&](Index j, const VecType& r_ij, Scalar r_sq) {
+                                          const bool fluid_j = is_fluid(j);
+                                          if (!fluid_i && !fluid_j)
+                                            return;  // wall-wall pairs carry no physics
+                                          Rates::add(system, i, j, fluid_i, fluid_j, r_ij, r_sq,
+                                                     gradient(r_ij, r_sq), k, sums);
+                                        });
+          drho[i] = sums.drho;
+          if (!fluid_i) {
+            a[i].setZero();
+            return;
+          }
+          a[i] = sums.acc;
+          add_gravity(i, k, bound[0]);
+          bound[1] = std::min(bound[1], time_step::acoustic_bound(h, k.sound_speed, sums.max_mu));
+        },
+        [](const Bounds& left, const Bounds& right) {
+          return Bounds{std::min(left[0], right[0]), std::min(left[1], right[1])};
+        });
+    min_dt_force = bounds[0];
+    min_dt_acoustic = bounds[1];
   }
 
   Scalar dt = static_cast<Scalar>(system.config().cfl) * std::min(min_dt_force, min_dt_acoustic);

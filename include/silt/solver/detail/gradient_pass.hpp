@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <silt/core/fields.hpp>
 #include <silt/core/gradient_term.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 #include <span>
 
@@ -40,8 +41,7 @@ void gradient_pass(System& system) {
   const auto spacing = static_cast<Scalar>(system.config().particle_spacing);
   const VecType gravity = system.config().gravity.template cast<Scalar>();
   const auto n = static_cast<std::int64_t>(particles.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t ii = 0; ii < n; ++ii) {
+  parallel::for_each(n, [&](std::int64_t ii) {
     const auto i = static_cast<Index>(ii);
     const bool fluid_i = kind[i] == field::Kind::fluid;
     Mat<dim, Scalar> grad_u = Mat<dim, Scalar>::Zero();
@@ -74,7 +74,7 @@ void gradient_pass(System& system) {
       turbulence.finish_gradient(i, grad_u, spacing, particles);
     if constexpr (Materials::gradient_pass)
       materials.finish_gradient(i, fluid_i, grad_u, sums, particles);
-  }
+  });
 }
 
 }  // namespace silt::detail

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <silt/boundary/wall_sums.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 
 namespace silt::detail {
@@ -25,15 +26,14 @@ void wall_pass(System& system) {
   const auto& boundary = system.boundary();
   const auto& materials = system.materials();
   const auto n = static_cast<std::int64_t>(particles.size());
-#pragma omp parallel for schedule(static)
-  for (std::int64_t jj = 0; jj < n; ++jj) {
+  parallel::for_each(n, [&](std::int64_t jj) {
     const auto j = static_cast<Index>(jj);
-    if (kind[j] == field::Kind::fluid) continue;
+    if (kind[j] == field::Kind::fluid) return;
     const auto sums = boundary::fluid_neighbour_sums<Sums>(
         system, j, [&](Index f) { return static_cast<double>(p[f]); },
         [&](Index f) { return static_cast<double>(rho[f]); });
     boundary.finish_wall(j, sums, particles, materials);
-  }
+  });
 }
 
 }  // namespace silt::detail
