@@ -13,8 +13,6 @@
 
 #include "../examples/movable_bed_dam_break/movable_bed_dam_break.hpp"
 #include "../examples/water_dam_break/water_dam_break.hpp"
-#ifdef _OPENMP
-#endif
 
 namespace {
 
@@ -56,11 +54,7 @@ void time_steps(benchmark::State& state, SolverType& solver) {
   state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(solver.size()));
   state.counters["particles"] = static_cast<double>(solver.size());
   state.counters["bytes_per_particle"] = solver.bytes_per_particle();
-#ifdef _OPENMP
   state.counters["threads"] = silt::parallel::thread_count();
-#else
-  state.counters["threads"] = 1;
-#endif
 }
 
 void BM_WaterDamBreakStep(benchmark::State& state) {

@@ -16,9 +16,6 @@
 #include <stdexcept>
 #include <vector>
 
-#ifdef _OPENMP
-#endif
-
 namespace {
 
 // The solver runs below hold 1 to ~250 particles: starting and joining the team for each loop

@@ -4,17 +4,13 @@
 // -1), solved to 1e-12 and checked against a direct (Thomas) solve to 1e-9 relative (the
 // error is at most the condition number, about 200, times the residual); a solve capped below
 // the iterations it needs reports failure; a zero right-hand side gives zero; and the blocked
-// sums give the same bits on 1 and 2 threads where a plain OpenMP reduction does not.
+// sums give the same bits on 1 and 2 threads where a plain per-thread reduction does not.
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <silt/core/parallel.hpp>
 #include <silt/linear/conjugate_gradient.hpp>
 #include <span>
 #include <vector>
-#ifdef _OPENMP
-#include <silt/core/parallel.hpp>
-#endif
-
-#include "support/skip.hpp"
 
 namespace {
 

@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // Solver<Dim, Policies...> composition: defaults, order independence, the particle fields each
 // policy adds (and their cost in bytes), constructor validation, and the promise that results
-// do not depend on the OpenMP thread count (bit-for-bit identical positions).
+// do not depend on the thread count (bit-for-bit identical positions).
 #include <catch2/catch.hpp>
 #include <cstdint>
 #include <cstring>
+#include <silt/core/parallel.hpp>
 #include <silt/silt.hpp>
 #include <stdexcept>
 #include <string>
@@ -12,12 +13,6 @@
 #include <vector>
 
 #include "support/errors.hpp"
-
-#ifdef _OPENMP
-#include <silt/core/parallel.hpp>
-#endif
-
-#include "support/skip.hpp"
 
 namespace {
 
@@ -372,24 +367,24 @@ TEST_CASE("Solver constructor names particle_spacing when it is not positive",
 }
 
 TEST_CASE("Results do not depend on the thread count with default policies",
-          "[solver][composition][openmp]") {
+          "[solver][composition][parallel]") {
   check_thread_independence<silt::Solver<2>>();
 }
 
 TEST_CASE("Results do not depend on the thread count with SPS delta-SPH laminar symplectic float",
-          "[solver][composition][openmp]") {
+          "[solver][composition][parallel]") {
   check_thread_independence<
       silt::Solver<2, silt::turbulence::Sps, silt::diffusion::DeltaSph, silt::viscosity::Laminar,
                    silt::integrator::Symplectic, silt::Precision<float>>>();
 }
 
 TEST_CASE("Results do not depend on the thread count with repulsive walls",
-          "[solver][composition][openmp]") {
+          "[solver][composition][parallel]") {
   check_thread_independence<silt::Solver<2, silt::boundary::Repulsive>>();
 }
 
 TEST_CASE("Results do not depend on the thread count with water and sediment",
-          "[solver][composition][openmp][sediment]") {
+          "[solver][composition][parallel][sediment]") {
   check_thread_independence<
       silt::Solver<2, silt::phase::WaterSediment<silt::rheology::MuI>,
                    silt::effective_pressure::TerzaghiColumn, silt::diffusion::DeltaSph>>();
@@ -399,7 +394,7 @@ TEST_CASE("Results do not depend on the thread count with water and sediment",
 // fixed blocks of 256 particles (tests/linear/conjugate_gradient checks those sums
 // directly: solved to its tolerance, CG's result here is insensitive to their last bits).
 TEST_CASE("Results do not depend on the thread count with implicit viscosity",
-          "[solver][composition][openmp][viscous_stage]") {
+          "[solver][composition][parallel][viscous_stage]") {
   check_thread_independence<
       silt::Solver<2, silt::phase::WaterSediment<silt::rheology::MuI>,
                    silt::effective_pressure::TerzaghiColumn, silt::viscous_stage::Implicit>>();
