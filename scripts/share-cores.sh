@@ -49,9 +49,9 @@ run() {
 pair() {
   local program="$1"
   shift
-  run "$program" "$work/a" A=1 -- "$@" >"$work/a.t" &
+  run "$program" "$work/a" -- "$@" >"$work/a.t" &
   local first=$!
-  run "$program" "$work/b" A=1 -- "$@" >"$work/b.t"
+  run "$program" "$work/b" -- "$@" >"$work/b.t"
   wait "$first"
   awk 'NR == 1 || $1 > max { max = $1 } END { print max }' "$work/a.t" "$work/b.t"
 }
@@ -71,11 +71,11 @@ for program in water_dam_break movable_bed_dam_break; do
     pair "$program" >>"$work/p_default"
     pair "$program" --threads 1 >>"$work/p_one"
     busy_start
-    run "$program" "$work/c" A=1 -- >>"$work/b_default"
-    run "$program" "$work/c" A=1 -- --threads 1 >>"$work/b_one"
+    run "$program" "$work/c" -- >>"$work/b_default"
+    run "$program" "$work/c" -- --threads 1 >>"$work/b_one"
     busy_stop
     run "$program" "$work/c" OMP_WAIT_POLICY=passive -- >>"$work/i_passive"
-    run "$program" "$work/c" A=1 -- >>"$work/i_plain"
+    run "$program" "$work/c" -- >>"$work/i_plain"
   done
   row() {  # label, file of the arm measured, file of its reference
     local a b

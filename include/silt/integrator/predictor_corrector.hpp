@@ -53,8 +53,8 @@ struct PredictorCorrector {
     });
     system.solve_implicit(dt);
     parallel::for_each(n, [&](std::int64_t i) {
-      x[i] = x0[i] + half * (v0[i] + v[i]);
-    });  // = 2 x^{n+1/2} - x^n, x^{n+1/2} with the mean v
+      x[i] = x0[i] + half * (v0[i] + v[i]);  // = 2 x^{n+1/2} - x^n, x^{n+1/2} with the mean v
+    });
     system.end_stage();
     return dt;
   }

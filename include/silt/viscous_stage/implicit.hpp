@@ -89,13 +89,13 @@ struct Implicit {
     for (int pass = 0; pass <= picard_iterations; ++pass) {
       if (pass > 0) system.evaluate_gradients();  // eta from the solved velocity
       assemble(system, workspace, dt);
-      parallel::for_each(
-          n, [&](std::int64_t i) {  // warm start: the last solve's viscous acceleration
-            if (kind[i] == field::Kind::fluid)
-              v[i] = workspace.predicted[i] + dt * a_viscous[i];
-            else
-              v[i].setZero();  // boundary rows are the identity with a zero right-hand side
-          });
+      // Warm start: the last solve's viscous acceleration.
+      parallel::for_each(n, [&](std::int64_t i) {
+        if (kind[i] == field::Kind::fluid)
+          v[i] = workspace.predicted[i] + dt * a_viscous[i];
+        else
+          v[i].setZero();  // boundary rows are the identity with a zero right-hand side
+      });
       const auto report = linear::conjugate_gradient<Dim, Scalar>(
           [&](std::span<const Vec<Dim, Scalar>> in, std::span<Vec<Dim, Scalar>> out) {
             workspace.matrix.multiply(in, out);
@@ -103,10 +103,10 @@ struct Implicit {
           std::span<const Scalar>(workspace.matrix.diagonal),
           std::span<const Vec<Dim, Scalar>>(workspace.rhs), std::span<Vec<Dim, Scalar>>(v),
           tolerance, max_iterations, workspace.work);
-      parallel::for_each(n,
-                         [&](std::int64_t i) {  // boundary particles keep their prescribed velocity
-                           if (kind[i] != field::Kind::fluid) v[i] = workspace.predicted[i];
-                         });
+      // Boundary particles keep their prescribed velocity.
+      parallel::for_each(n, [&](std::int64_t i) {
+        if (kind[i] != field::Kind::fluid) v[i] = workspace.predicted[i];
+      });
       auto& statistics = workspace.statistics;
       ++statistics.solves;
       statistics.iterations += static_cast<std::size_t>(report.iterations);
