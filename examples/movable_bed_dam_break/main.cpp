@@ -117,6 +117,8 @@ int main(int argc, char** argv) {
     cli.add_option("--sound-speed-factor", setup.sound_speed_factor,
                    "c_0 of both phases as a multiple of sqrt(g H), H = 0.45 m the total depth", 1.0,
                    100.0);
+    cli.add_option("--smoothing-ratio", setup.smoothing_ratio,
+                   "h / dx (the walls get ceil(2 h / dx) layers)", 1.0, 4.0);
     std::string stage = "implicit";
     silt::app::add_viscous_stage_options(cli, stage, setup.implicit);
     std::vector<double> extra_times;

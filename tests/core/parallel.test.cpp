@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // silt::parallel, the thread team every loop runs on: each index visited exactly once for team
-// sizes 1-4 and ranges shorter than the team, shares consecutive and in member order,
-// reductions equal to the serial fold, an exception rethrown on the caller with the team still
-// usable, nested and concurrent loops run serially and correctly (a nested share loop as one
-// share), bad thread counts refused.
+// sizes 1-4 and ranges shorter than the team (also when taken dynamically in chunks), shares
+// consecutive and in member order, reductions (static and dynamic) equal to the serial fold,
+// an exception rethrown on the caller with the team still usable, nested and concurrent loops
+// run serially and correctly (a nested share loop as one share), bad thread counts refused.
 #include <algorithm>
 #include <atomic>
 #include <catch2/catch.hpp>
@@ -58,6 +58,14 @@ TEST_CASE("parallel loops visit every index once", "[parallel]") {
   CHECK(std::all_of(dynamic_hits.begin(), dynamic_hits.end(),
                     [](const std::atomic<int>& h) { return h.load() == 1; }));
 
+  // In chunks of 64 (the pair passes'), the last one partial.
+  std::vector<std::atomic<int>> chunk_hits(static_cast<std::size_t>(n));
+  silt::parallel::for_each_dynamic(
+      n, [&](std::int64_t i, int) { chunk_hits[static_cast<std::size_t>(i)].fetch_add(1); },
+      silt::parallel::pass_chunk);
+  CHECK(std::all_of(chunk_hits.begin(), chunk_hits.end(),
+                    [](const std::atomic<int>& h) { return h.load() == 1; }));
+
   // Shares: one call per member, consecutive, in member order, covering [0, n).
   std::vector<std::int64_t> first(static_cast<std::size_t>(threads), -1),
       last(static_cast<std::size_t>(threads), -1);
@@ -94,6 +102,19 @@ TEST_CASE("parallel reductions equal the serial fold", "[parallel]") {
   std::int64_t sum_serial = 0;
   for (std::int64_t i = 0; i < n; ++i) sum_serial += value(i);
   CHECK(sum == sum_serial);
+
+  // The same over dynamically taken chunks of 100 (54321 = 543 chunks and 21).
+  const std::int64_t min_dynamic = silt::parallel::reduce_dynamic(
+      n, 100, std::numeric_limits<std::int64_t>::max(),
+      [&](std::int64_t i, std::int64_t& m) {
+        m = std::min(m, value(i) + (i == 40000 ? -20000 : 0));
+      },
+      [](std::int64_t a, std::int64_t b) { return std::min(a, b); });
+  CHECK(min_dynamic == min_serial);
+  const std::int64_t sum_dynamic = silt::parallel::reduce_dynamic(
+      n, 100, std::int64_t{0}, [&](std::int64_t i, std::int64_t& s) { s += value(i); },
+      [](std::int64_t a, std::int64_t b) { return a + b; });
+  CHECK(sum_dynamic == sum_serial);
 }
 
 TEST_CASE("an exception in a loop body reaches the caller and the team goes on", "[parallel]") {

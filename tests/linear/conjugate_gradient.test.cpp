@@ -18,13 +18,14 @@ using Vec2 = silt::Vec<2, double>;
 
 struct Laplacian {
   double mass = 1.0, stiffness = 50.0;
-  std::size_t n = 200;
+  std::size_t n = 600;  // three blocks of the CG's sums, the last one partial
 
   [[nodiscard]] std::vector<double> diagonal() const {
     return std::vector<double>(n, mass + 2 * stiffness);
   }
-  void apply(std::span<const Vec2> in, std::span<Vec2> out) const {
-    for (std::size_t i = 0; i < n; ++i) {
+  void apply(std::span<const Vec2> in, std::span<Vec2> out, std::size_t first,
+             std::size_t last) const {
+    for (std::size_t i = first; i < last; ++i) {
       Vec2 sum = (mass + 2 * stiffness) * in[i];
       if (i > 0) sum -= stiffness * in[i - 1];
       if (i + 1 < n) sum -= stiffness * in[i + 1];
@@ -61,7 +62,10 @@ TEST_CASE("Conjugate gradient solves an SPD system to its tolerance", "[viscous_
     by[i] = b[i][1];
   }
   silt::linear::CgWorkspace<2, double> work;
-  const auto apply = [&](std::span<const Vec2> in, std::span<Vec2> out) { system.apply(in, out); };
+  const auto apply = [&](std::span<const Vec2> in, std::span<Vec2> out, std::int64_t first,
+                         std::int64_t last) {
+    system.apply(in, out, static_cast<std::size_t>(first), static_cast<std::size_t>(last));
+  };
   const auto report = silt::linear::conjugate_gradient<2, double>(
       apply, std::span<const double>(diagonal), std::span<const Vec2>(b), std::span<Vec2>(x), 1e-12,
       1000, work);

@@ -2,7 +2,8 @@
 // The block-row sparse matrix of the implicit viscous stage: filled in parallel over blocks,
 // its product equals the dense product D x - W x (to the last bit: same terms, same order), for
 // rows of different lengths (empty ones included) across several blocks and a partial last
-// block; a refill with other entries leaves nothing of the first.
+// block; a refill with other entries leaves nothing of the first; a product taken in row ranges
+// that cross blocks gives the same bits as the whole product.
 #include <Eigen/Core>
 #include <algorithm>
 #include <catch2/catch.hpp>
@@ -77,4 +78,19 @@ TEST_CASE("Block-row matrix product equals the dense product", "[viscous_stage]"
   const Eigen::MatrixXd second = fill(matrix, Matrix::rows_per_block - 1, 3);
   REQUIRE(matrix.block_count() == 1);
   CHECK(product_error(matrix, second) < 1e-12);
+}
+
+TEST_CASE("Block-row matrix product by row ranges equals the whole product", "[viscous_stage]") {
+  Matrix matrix;
+  const std::size_t n = 3 * Matrix::rows_per_block + 11;
+  static_cast<void>(fill(matrix, n, 5));
+  std::vector<Vec2> x(n), whole(n), ranges(n, Vec2::Constant(-1.0));
+  for (std::size_t i = 0; i < n; ++i) x[i] = Vec2(std::sin(double(i)), std::cos(2.0 * double(i)));
+  matrix.multiply(x, whole);
+  // Ranges of 100 rows: most start and end inside a block, some cross a block's end.
+  for (std::size_t first = 0; first < n; first += 100)
+    matrix.multiply(x, ranges, first, std::min(n, first + 100));
+  std::size_t differing = 0;
+  for (std::size_t i = 0; i < n; ++i) differing += whole[i] != ranges[i] ? 1 : 0;
+  CHECK(differing == 0);
 }

@@ -295,15 +295,19 @@ void for_each(std::int64_t n, const F& f) {
   });
 }
 
-/// Calls f(i, member) for every i in [0, n), each member taking the next i as it finishes
-/// the last: for iterations of uneven cost.
+/// Particles per chunk where a pass over the particles is shared dynamically: small enough to
+/// even out uneven particles, large enough that taking one costs nothing beside its pairs.
+inline constexpr std::int64_t pass_chunk = 64;
+
+/// Calls f(i, member) for every i in [0, n), each member taking the next `chunk` consecutive
+/// indices (>= 1) as it finishes the last: for iterations of uneven cost.
 template <class F>
-void for_each_dynamic(std::int64_t n, const F& f) {
+void for_each_dynamic(std::int64_t n, const F& f, std::int64_t chunk = 1) {
   std::atomic<std::int64_t> next{0};
   detail::Pool::instance().run([&](int member, int) {
-    for (std::int64_t i = next.fetch_add(1, std::memory_order_relaxed); i < n;
-         i = next.fetch_add(1, std::memory_order_relaxed))
-      f(i, member);
+    for (std::int64_t first = next.fetch_add(chunk, std::memory_order_relaxed); first < n;
+         first = next.fetch_add(chunk, std::memory_order_relaxed))
+      for (std::int64_t i = first; i < std::min(n, first + chunk); ++i) f(i, member);
   });
 }
 
@@ -316,6 +320,26 @@ template <class T, class F, class Combine>
   for_each_share(n, [&](std::int64_t first, std::int64_t last, int member) {
     T value = identity;
     for (std::int64_t i = first; i < last; ++i) f(i, value);
+    values[static_cast<std::size_t>(member)] = value;
+  });
+  T total = identity;
+  for (const T& value : values) total = combine(total, value);
+  return total;
+}
+
+/// reduce over chunks taken as in for_each_dynamic: for iterations of uneven cost. The members'
+/// indices depend on timing, so only an associative and commutative combine gives a result
+/// that does not depend on the team size.
+template <class T, class F, class Combine>
+[[nodiscard]] T reduce_dynamic(std::int64_t n, std::int64_t chunk, const T& identity, const F& f,
+                               const Combine& combine) {
+  std::vector<T> values(static_cast<std::size_t>(thread_count()), identity);
+  std::atomic<std::int64_t> next{0};
+  detail::Pool::instance().run([&](int member, int) {
+    T value = identity;
+    for (std::int64_t first = next.fetch_add(chunk, std::memory_order_relaxed); first < n;
+         first = next.fetch_add(chunk, std::memory_order_relaxed))
+      for (std::int64_t i = first; i < std::min(n, first + chunk); ++i) f(i, value);
     values[static_cast<std::size_t>(member)] = value;
   });
   T total = identity;

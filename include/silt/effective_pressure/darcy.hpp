@@ -116,9 +116,12 @@ class DarcySolve {
       });
       previous_ = x_;
       const auto linear = linear::conjugate_gradient<1, double>(
-          [&](std::span<const Vec<1, double>> in, std::span<Vec<1, double>> out) {
-            matrix_.multiply(in, out);
-            for (std::size_t i = 0; i < n; ++i)
+          [&](std::span<const Vec<1, double>> in, std::span<Vec<1, double>> out, std::int64_t first,
+              std::int64_t last) {
+            const auto begin = static_cast<std::size_t>(first);
+            const auto end = static_cast<std::size_t>(last);
+            matrix_.multiply(in, out, begin, end);
+            for (std::size_t i = begin; i < end; ++i)
               out[i] += (diagonal_[i] - matrix_.diagonal[i]) * in[i];
           },
           std::span<const double>(diagonal_), std::span<const Vec<1, double>>(b_),

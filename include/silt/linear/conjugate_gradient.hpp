@@ -15,23 +15,35 @@
 
 namespace silt::detail {
 
-/// Sum over i in [0, n) of term(i) (an array of Dim doubles), accumulated in fixed blocks of
-/// indices and the blocks added in order, so that the rounding does not depend on how many
-/// threads share the loop.
+/// Indices per block of a blocked sum.
+inline constexpr std::int64_t sum_block = 256;
+
+/// Runs body(first, last, sums) for each block [first, last) of sum_block consecutive indices
+/// of [0, n), in parallel, `sums` zero on entry; returns the blocks' sums added in block order,
+/// so that the rounding does not depend on how many threads share the loop. `partial` holds the
+/// blocks' sums (kept by the caller, so that a warm loop does not allocate).
+template <class Sums, class Body>
+[[nodiscard]] Sums blocked_sum(std::int64_t n, std::vector<Sums>& partial, const Body& body) {
+  const std::int64_t blocks = (n + sum_block - 1) / sum_block;
+  partial.resize(static_cast<std::size_t>(blocks));
+  parallel::for_each(blocks, [&](std::int64_t b) {
+    Sums sum = Sums::Zero();
+    body(b * sum_block, std::min(n, (b + 1) * sum_block), sum);
+    partial[static_cast<std::size_t>(b)] = sum;
+  });
+  Sums total = Sums::Zero();
+  for (const Sums& sum : partial) total += sum;
+  return total;
+}
+
+/// Sum over i in [0, n) of term(i) (an array of Dim doubles), blocked as above.
 template <int Dim, class Term>
 [[nodiscard]] Eigen::Array<double, Dim, 1> blocked_sum(std::int64_t n, const Term& term) {
   using Sum = Eigen::Array<double, Dim, 1>;
-  constexpr std::int64_t block = 256;
-  const std::int64_t blocks = (n + block - 1) / block;
-  std::vector<Sum> partial(static_cast<std::size_t>(blocks), Sum::Zero());
-  parallel::for_each(blocks, [&](std::int64_t b) {
-    Sum sum = Sum::Zero();
-    for (std::int64_t i = b * block; i < std::min(n, (b + 1) * block); ++i) sum += term(i);
-    partial[static_cast<std::size_t>(b)] = sum;
+  std::vector<Sum> partial;
+  return blocked_sum(n, partial, [&](std::int64_t first, std::int64_t last, Sum& sum) {
+    for (std::int64_t i = first; i < last; ++i) sum += term(i);
   });
-  Sum total = Sum::Zero();
-  for (const Sum& sum : partial) total += sum;
-  return total;
 }
 
 }  // namespace silt::detail
@@ -49,20 +61,27 @@ struct SolveReport {
 template <int Dim, class Scalar>
 struct CgWorkspace {
   std::vector<Vec<Dim, Scalar>> residual, preconditioned, direction, product;
+  std::vector<Eigen::Array<double, Dim, 3>> partial;  ///< per-block dot products
 };
 
 /// Solves A x = b, A symmetric positive definite, for the Dim components of the particle
 /// vectors x and b at once (Dim independent CG recurrences sharing each product with A).
-/// `apply(in, out)` computes out = A in; `diagonal` holds A's diagonal (the Jacobi
-/// preconditioner). x enters as the initial guess. Stops when ||b - A x|| <= tolerance ||b||
-/// (norms over every particle and component), after max_iterations, or at a non-finite
-/// residual.
+/// `apply(in, out, first, last)` sets out_i = (A in)_i for the rows i in [first, last), reading
+/// any of `in`; `diagonal` holds A's diagonal (the Jacobi preconditioner). x enters as the
+/// initial guess. Stops when ||b - A x|| <= tolerance ||b|| (norms over every particle and
+/// component), after max_iterations, or at a non-finite residual.
+///
+/// Each iteration makes three parallel loops over blocks of detail::sum_block rows: the
+/// product with its dot product p . A p; the updates of x, r and z with r . z and r . r; the
+/// new direction. The dot products are per component, in double whatever the Scalar, and
+/// blocked (detail::blocked_sum), so the result does not depend on the thread count.
 template <int Dim, class Scalar, class Apply>
 SolveReport conjugate_gradient(const Apply& apply, std::span<const Scalar> diagonal,
                                std::span<const Vec<Dim, Scalar>> b, std::span<Vec<Dim, Scalar>> x,
                                double tolerance, int max_iterations,
                                CgWorkspace<Dim, Scalar>& work) {
   using Sum = Eigen::Array<double, Dim, 1>;
+  using Sums = Eigen::Array<double, Dim, 3>;
   using VecType = Vec<Dim, Scalar>;
   const auto n = static_cast<std::int64_t>(b.size());
   auto& r = work.residual;
@@ -73,46 +92,66 @@ SolveReport conjugate_gradient(const Apply& apply, std::span<const Scalar> diago
   z.resize(b.size());
   p.resize(b.size());
   q.resize(b.size());
-  // Per-component dot products sum_i u_i (*) w_i, in double whatever the Scalar.
-  const auto dot = [n](const auto& u, const auto& w) {
-    return silt::detail::blocked_sum<Dim>(n, [&](std::int64_t i) {
-      return (u[i].template cast<double>().array() * w[i].template cast<double>().array()).eval();
-    });
+  // u_i (*) w_i per component, in double.
+  const auto product = [](const VecType& u, const VecType& w) {
+    return (u.template cast<double>().array() * w.template cast<double>().array()).eval();
   };
+  const std::span<const VecType> in_x(x.data(), x.size()), in_p(p);
+  const std::span<VecType> out_q(q);
 
+  // r = b - A x, z = p = r / diag; sums b . b, r . z, r . r.
+  const Sums start =
+      detail::blocked_sum(n, work.partial, [&](std::int64_t first, std::int64_t last, Sums& sums) {
+        apply(in_x, out_q, first, last);
+        for (std::int64_t i = first; i < last; ++i) {
+          r[i] = b[i] - q[i];
+          z[i] = r[i] / diagonal[i];
+          p[i] = z[i];
+          sums.col(0) += product(b[i], b[i]);
+          sums.col(1) += product(r[i], z[i]);
+          sums.col(2) += product(r[i], r[i]);
+        }
+      });
   SolveReport report;
-  const double b_norm = std::sqrt(dot(b, b).sum());
+  const double b_norm = std::sqrt(Sum(start.col(0)).sum());
   if (b_norm == 0) {  // the solution is zero
     std::fill(x.begin(), x.end(), VecType::Zero());
     report.converged = true;
     return report;
   }
-  apply(std::span<const VecType>(x.data(), x.size()), std::span<VecType>(q));
-  parallel::for_each(n, [&](std::int64_t i) {
-    r[i] = b[i] - q[i];
-    z[i] = r[i] / diagonal[i];
-    p[i] = z[i];
-  });
-  Sum rz = dot(r, z);
+  Sum rz = start.col(1);
+  Sum rr = start.col(2);
+  VecType beta = VecType::Zero();
   while (true) {
-    report.residual = std::sqrt(dot(r, r).sum()) / b_norm;
+    report.residual = std::sqrt(rr.sum()) / b_norm;
     report.converged = report.residual <= tolerance;
     if (report.converged || report.iterations >= max_iterations || !std::isfinite(report.residual))
       return report;
+    if (report.iterations > 0)  // the new direction (the first is z)
+      parallel::for_each(n, [&](std::int64_t i) { p[i] = z[i] + beta.cwiseProduct(p[i]); });
     ++report.iterations;
-    apply(std::span<const VecType>(p), std::span<VecType>(q));
-    const Sum pq = dot(p, q);
+    const Sum pq = detail::blocked_sum(n, work.partial,
+                                       [&](std::int64_t first, std::int64_t last, Sums& sums) {
+                                         apply(in_p, out_q, first, last);
+                                         for (std::int64_t i = first; i < last; ++i)
+                                           sums.col(0) += product(p[i], q[i]);
+                                       })
+                       .col(0);
     const VecType alpha = (pq > 0).select(rz / pq, Sum::Zero()).template cast<Scalar>().matrix();
-    parallel::for_each(n, [&](std::int64_t i) {
-      x[i] += alpha.cwiseProduct(p[i]);
-      r[i] -= alpha.cwiseProduct(q[i]);
-      z[i] = r[i] / diagonal[i];
-    });
-    const Sum rz_next = dot(r, z);
-    const VecType beta =
-        (rz > 0).select(rz_next / rz, Sum::Zero()).template cast<Scalar>().matrix();
+    const Sums next = detail::blocked_sum(n, work.partial,
+                                          [&](std::int64_t first, std::int64_t last, Sums& sums) {
+                                            for (std::int64_t i = first; i < last; ++i) {
+                                              x[i] += alpha.cwiseProduct(p[i]);
+                                              r[i] -= alpha.cwiseProduct(q[i]);
+                                              z[i] = r[i] / diagonal[i];
+                                              sums.col(0) += product(r[i], z[i]);
+                                              sums.col(1) += product(r[i], r[i]);
+                                            }
+                                          });
+    const Sum rz_next = next.col(0);
+    beta = (rz > 0).select(rz_next / rz, Sum::Zero()).template cast<Scalar>().matrix();
     rz = rz_next;
-    parallel::for_each(n, [&](std::int64_t i) { p[i] = z[i] + beta.cwiseProduct(p[i]); });
+    rr = next.col(1);
   }
 }
 

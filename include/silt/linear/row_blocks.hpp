@@ -72,31 +72,46 @@ class RowBlocks {
   }
   [[nodiscard]] Block& block(std::int64_t b) { return blocks_[static_cast<std::size_t>(b)]; }
 
-  /// out = A in: out_i = D_i in_i - sum over row i's entries of w_ij in_j. The row sum runs
-  /// in four interleaved partial sums (entries e, e + 4, ...; then (s0 + s1) + (s2 + s3)): one
-  /// running sum waits on its own last addition at every entry, and this product is most of the
-  /// CG's time.
+  /// out = A in: out_i = D_i in_i - sum over row i's entries of w_ij in_j, in parallel over
+  /// the blocks.
   void multiply(std::span<const VecType> in, std::span<VecType> out) const {
-    const std::int64_t blocks = block_count();
-    parallel::for_each(blocks, [&](std::int64_t b) {
+    parallel::for_each(block_count(), [&](std::int64_t b) {
       const Block& block = blocks_[static_cast<std::size_t>(b)];
-      const Index* column = block.column.data();
-      const Scalar* weight = block.weight.data();
-      for (std::size_t i = block.first; i < block.last; ++i) {
-        const std::size_t r = i - block.first;
-        std::size_t e = block.row_start[r];
-        const std::size_t end = block.row_start[r + 1];
-        std::array<VecType, 4> sum{VecType::Zero(), VecType::Zero(), VecType::Zero(),
-                                   VecType::Zero()};
-        for (; e + 4 <= end; e += 4)
-          for (int k = 0; k < 4; ++k) sum[k] += weight[e + k] * in[column[e + k]];
-        for (int k = 0; e < end; ++e, ++k) sum[k] += weight[e] * in[column[e]];
-        out[i] = diagonal[i] * in[i] - ((sum[0] + sum[1]) + (sum[2] + sum[3]));
-      }
+      multiply_rows(block, in, out, block.first, block.last);
     });
+  }
+  /// The rows [first, last) of out = A in, on the calling thread.
+  void multiply(std::span<const VecType> in, std::span<VecType> out, std::size_t first,
+                std::size_t last) const {
+    while (first < last) {
+      const Block& block = blocks_[first / rows_per_block];
+      const std::size_t end = std::min(last, block.last);
+      multiply_rows(block, in, out, first, end);
+      first = end;
+    }
   }
 
  private:
+  /// Rows [first, last) of `block`. The row sum runs in four interleaved partial sums (entries
+  /// e, e + 4, ...; then (s0 + s1) + (s2 + s3)): one running sum waits on its own last addition
+  /// at every entry, and this product is most of the CG's time.
+  void multiply_rows(const Block& block, std::span<const VecType> in, std::span<VecType> out,
+                     std::size_t first, std::size_t last) const {
+    const Index* column = block.column.data();
+    const Scalar* weight = block.weight.data();
+    for (std::size_t i = first; i < last; ++i) {
+      const std::size_t r = i - block.first;
+      std::size_t e = block.row_start[r];
+      const std::size_t end = block.row_start[r + 1];
+      std::array<VecType, 4> sum{VecType::Zero(), VecType::Zero(), VecType::Zero(),
+                                 VecType::Zero()};
+      for (; e + 4 <= end; e += 4)
+        for (int k = 0; k < 4; ++k) sum[k] += weight[e + k] * in[column[e + k]];
+      for (int k = 0; e < end; ++e, ++k) sum[k] += weight[e] * in[column[e]];
+      out[i] = diagonal[i] * in[i] - ((sum[0] + sum[1]) + (sum[2] + sum[3]));
+    }
+  }
+
   std::vector<Block> blocks_;
 };
 

@@ -97,8 +97,10 @@ struct Implicit {
           v[i].setZero();  // boundary rows are the identity with a zero right-hand side
       });
       const auto report = linear::conjugate_gradient<Dim, Scalar>(
-          [&](std::span<const Vec<Dim, Scalar>> in, std::span<Vec<Dim, Scalar>> out) {
-            workspace.matrix.multiply(in, out);
+          [&](std::span<const Vec<Dim, Scalar>> in, std::span<Vec<Dim, Scalar>> out,
+              std::int64_t first, std::int64_t last) {
+            workspace.matrix.multiply(in, out, static_cast<std::size_t>(first),
+                                      static_cast<std::size_t>(last));
           },
           std::span<const Scalar>(workspace.matrix.diagonal),
           std::span<const Vec<Dim, Scalar>>(workspace.rhs), std::span<Vec<Dim, Scalar>>(v),
@@ -159,7 +161,7 @@ struct Implicit {
     matrix.reset(particles.size());
     workspace.rhs.resize(particles.size());
     const std::int64_t blocks = matrix.block_count();
-    parallel::for_each(blocks, [&](std::int64_t b) {
+    parallel::for_each_dynamic(blocks, [&](std::int64_t b, int) {
       auto& block = matrix.block(b);
       for (auto i = static_cast<Index>(block.first); i < block.last; ++i) {
         if (!is_fluid(i)) {

@@ -172,8 +172,8 @@ typename System::scalar_type force_pass(System& system) {
   } else {
     const auto& neighbours = system.neighbours();
     using Bounds = std::array<Scalar, 2>;  // min_dt_force, min_dt_acoustic
-    const Bounds bounds = parallel::reduce(
-        n, Bounds{min_dt_force, min_dt_acoustic},
+    const Bounds bounds = parallel::reduce_dynamic(
+        n, parallel::pass_chunk, Bounds{min_dt_force, min_dt_acoustic},
         [&](std::int64_t ii, Bounds& bound) {
           const auto i = static_cast<Index>(ii);
           const bool fluid_i = is_fluid(i);

@@ -41,7 +41,7 @@ void gradient_pass(System& system) {
   const auto spacing = static_cast<Scalar>(system.config().particle_spacing);
   const VecType gravity = system.config().gravity.template cast<Scalar>();
   const auto n = static_cast<std::int64_t>(particles.size());
-  parallel::for_each(n, [&](std::int64_t ii) {
+  const auto particle_gradient = [&](std::int64_t ii, int) {
     const auto i = static_cast<Index>(ii);
     const bool fluid_i = kind[i] == field::Kind::fluid;
     Mat<dim, Scalar> grad_u = Mat<dim, Scalar>::Zero();
@@ -74,7 +74,9 @@ void gradient_pass(System& system) {
       turbulence.finish_gradient(i, grad_u, spacing, particles);
     if constexpr (Materials::gradient_pass)
       materials.finish_gradient(i, fluid_i, grad_u, sums, particles);
-  });
+  };
+  // Shared in chunks: boundary particles, which most rows of the floor are, cost little.
+  parallel::for_each_dynamic(n, particle_gradient, parallel::pass_chunk);
 }
 
 }  // namespace silt::detail
