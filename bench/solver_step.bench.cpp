@@ -1,10 +1,11 @@
 // SPDX-License-Identifier: MIT
 // One full solver step (neighbour rebuild + both predictor-corrector stages) of the movable-bed
-// dam break of examples/movable_bed_dam_break (BM_MovableBedStep, below) and of the water dam
-// break of examples/water_dam_break: a column L = 1 m wide, 2L high, Arg = L / dx particles
-// across it. The solver is built and advanced 20 untimed steps first (buffers allocated, threads
-// started, particles in cell order); the timed steps then carry on the same flow.
-// items/s = particle-steps/s. Threads: OMP_NUM_THREADS.
+// dam break of examples/movable_bed_dam_break (BM_MovableBedStep, below; ...AllImplicit with
+// the water's viscosity in the solve too) and of the water dam break of examples/water_dam_break:
+// a column L = 1 m wide, 2L high, Arg = L / dx particles across it. The solver is built and
+// advanced 20 untimed steps first (buffers allocated, threads started, particles in cell
+// order); the timed steps then carry on the same flow. items/s = particle-steps/s. Threads:
+// SILT_NUM_THREADS.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -115,9 +116,20 @@ void BM_MovableBedStep(benchmark::State& state) {
   time_steps(state, solver);
 }
 
+/// The same with every pair in the implicit solve (explicit_below = 0; the example leaves the
+/// pairs below 0.1 Pa s, the water's, to the force pass).
+void BM_MovableBedStepAllImplicit(benchmark::State& state) {
+  silt::examples::MovableBedDamBreak setup;
+  setup.dx = 1.0 / static_cast<double>(state.range(0));
+  setup.implicit.explicit_below = 0;
+  auto solver = setup.make_solver<silt::effective_pressure::TerzaghiColumn>();
+  time_steps(state, solver);
+}
+
 }  // namespace
 
 BENCHMARK(BM_MovableBedStep)->Arg(40)->Arg(100)->UseRealTime()->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_MovableBedStepAllImplicit)->Arg(100)->UseRealTime()->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_WaterDamBreakStepSedimentPolicies)
     ->Arg(50)
     ->Arg(100)

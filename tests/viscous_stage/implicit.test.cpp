@@ -10,6 +10,7 @@
 // - Bingham (the plug of tests/solver/bingham_poiseuille, eta_max = 15 mu_p, 10 particles
 //   across): implicit and explicit at the explicit viscous bound agree within 1% at steady
 //   state.
+// - The split at explicit_below (Bingham, as above): the same 1% against the explicit term.
 // - Stiff: nu = 1e-3 m^2/s, F = 0.1 m/s^2, fixed step 100 x the explicit bound. The implicit
 //   steady profile matches the analytic one within 2% and the speed never exceeds the analytic
 //   peak by more than 2% (no growth); the explicit scheme at that step grows past 10 x the
@@ -85,6 +86,21 @@ std::vector<std::vector<double>> newtonian_run(const silt::test::Channel& channe
   return out;
 }
 
+/// The Bingham channel's body force [m/s^2] and plastic viscosity [Pa s].
+constexpr double plug_force = 1e-4, mu_p = 1e-3;
+
+/// The Bingham channel's rheology (tests/solver/bingham_poiseuille): the plug is the middle
+/// quarter of the gap, eta_max = 15 mu_p.
+silt::rheology::Bingham bingham_plug() {
+  constexpr double half_gap = gap / 2;
+  silt::rheology::Bingham bingham;
+  bingham.yield_stress = rho * plug_force * half_gap / 4;
+  bingham.plastic_viscosity = mu_p;
+  bingham.regularisation_exponent = 1e3 * mu_p / (rho * plug_force * half_gap);
+  bingham.eta_max = 15 * mu_p;
+  return bingham;
+}
+
 /// Relative L2 error of v_x by id against the analytic start-up series at time t.
 template <class Solver>
 double analytic_error(const Solver& solver, const silt::test::Channel& channel, double nu) {
@@ -122,13 +138,8 @@ TEST_CASE("Implicit and explicit viscosity agree on Newtonian Poiseuille flow",
 
 TEST_CASE("Implicit and explicit viscosity agree on Bingham Poiseuille flow",
           "[viscous_stage][physics][rheology]") {
-  constexpr double force = 1e-4, half_gap = gap / 2, mu_p = 1e-3;
-  const silt::test::Channel channel{gap, force, 10};
-  silt::rheology::Bingham bingham;
-  bingham.yield_stress = rho * force * half_gap / 4;  // the plug is the middle quarter
-  bingham.plastic_viscosity = mu_p;
-  bingham.regularisation_exponent = 1e3 * mu_p / (rho * force * half_gap);
-  bingham.eta_max = 15 * mu_p;
+  const silt::test::Channel channel{gap, plug_force, 10};
+  const silt::rheology::Bingham bingham = bingham_plug();
   using Viscosity = silt::viscosity::Rheological<silt::rheology::Bingham>;
   auto config = channel.config();
   config.fixed_time_step = viscous_bound(channel.spacing(), bingham.eta_max / rho);
@@ -145,17 +156,56 @@ TEST_CASE("Implicit and explicit viscosity agree on Bingham Poiseuille flow",
   CHECK(difference < 0.01);
 }
 
+// explicit_below splits the pairs: in the Bingham channel above, with the split at 5 mu_p, the
+// sheared layers by the walls (eta about 1.3 mu_p there) go to the force pass and the plug
+// (15 mu_p) to the solve. At the explicit bound of eta_max the split run agrees with the
+// explicit one within the 1% the whole implicit one does. It fails without the force pass's
+// share (no viscosity by the walls) or with both (the walls' pairs counted twice).
+TEST_CASE("Implicit viscosity split at explicit_below agrees with the explicit term",
+          "[viscous_stage][physics][rheology]") {
+  const silt::test::Channel channel{gap, plug_force, 10};
+  const silt::rheology::Bingham bingham = bingham_plug();
+  using Viscosity = silt::viscosity::Rheological<silt::rheology::Bingham>;
+  auto config = channel.config();
+  config.fixed_time_step = viscous_bound(channel.spacing(), bingham.eta_max / rho);
+  silt::viscous_stage::Implicit split;
+  split.explicit_below = 5 * mu_p;
+  ChannelSolver<Viscosity> explicit_solver(config, channel.scene(), slow_sound(),
+                                           Viscosity{bingham});
+  ChannelSolver<Viscosity, silt::viscous_stage::Implicit> split_solver(
+      config, channel.scene(), slow_sound(), Viscosity{bingham}, split);
+  while (explicit_solver.time() < 0.6) explicit_solver.step();
+  while (split_solver.time() < 0.6) split_solver.step();
+  const double difference =
+      relative_difference(velocity_by_id(split_solver), velocity_by_id(explicit_solver));
+  const auto& p = split_solver.particles();
+  const auto& eta = p.get<silt::field::DynamicViscosity>();
+  const auto& kind = p.get<silt::field::ParticleKind>();
+  std::size_t below = 0, above = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (kind[i] == silt::field::Kind::fluid) (eta[i] < split.explicit_below ? below : above) += 1;
+  INFO("steady state: split against explicit "
+       << difference << "; " << below << " fluid particles below the split, " << above << " above");
+  CHECK(difference < 0.01);
+  CHECK(below > 0);  // both parts of the split take part
+  CHECK(above > 0);
+  // The step keeps the explicit bound of the split's pairs, eta below 2 explicit_below.
+  CHECK(split.explicit_kinematic_viscosity(split_solver) == Approx(2 * split.explicit_below / rho));
+
+  silt::viscous_stage::Implicit bad = split;
+  bad.explicit_below = -1;
+  CHECK_THROWS_WITH(bad.validate(), Catch::Contains("explicit_below"));
+  bad.explicit_below = 1e-3;
+  bad.picard_iterations = 1;
+  CHECK_THROWS_WITH(bad.validate(), Catch::Contains("picard_iterations = 0"));
+}
+
 // Picard iterations re-solve with eta from the solved velocity: for the Bingham plug at the
 // explicit bound the lagged eta is already within 1% of them, and each stage then takes
 // 1 + picard_iterations solves.
 TEST_CASE("Picard iterations of the implicit viscous stage", "[viscous_stage][rheology]") {
-  constexpr double force = 1e-4, half_gap = gap / 2, mu_p = 1e-3;
-  const silt::test::Channel channel{gap, force, 10};
-  silt::rheology::Bingham bingham;
-  bingham.yield_stress = rho * force * half_gap / 4;
-  bingham.plastic_viscosity = mu_p;
-  bingham.regularisation_exponent = 1e3 * mu_p / (rho * force * half_gap);
-  bingham.eta_max = 15 * mu_p;
+  const silt::test::Channel channel{gap, plug_force, 10};
+  const silt::rheology::Bingham bingham = bingham_plug();
   using Viscosity = silt::viscosity::Rheological<silt::rheology::Bingham>;
   using Solver = ChannelSolver<Viscosity, silt::viscous_stage::Implicit>;
   auto config = channel.config();

@@ -478,6 +478,11 @@ inline void add_viscous_stage_options(CommandLine& cli, std::string& stage,
                  {"implicit", "explicit"});
   cli.add_option("--viscous-tolerance", implicit.tolerance,
                  "relative residual at which the implicit viscous solve stops", 1e-14, 0.1);
+  cli.add_option("--viscous-explicit-below", implicit.explicit_below,
+                 "implicit stage: pairs whose smaller viscosity is below this [Pa s] are "
+                 "explicit, the rest solved (0: every pair solved; e.g. 0.1 leaves the water "
+                 "explicit beside a sediment)",
+                 Range::at_least(0));
 }
 
 /// Returns run(Stage{}) for the viscous stage that --viscous-stage named: "implicit" gives

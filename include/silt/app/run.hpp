@@ -180,6 +180,7 @@ template <class Solver>
     const auto& solves = solver.viscous_solves();
     json.set("viscous_stage", "implicit")
         .set("viscous_tolerance", solver.viscous_stage().tolerance)
+        .set("viscous_explicit_below_pa_s", solver.viscous_stage().explicit_below)
         .set("viscous_solves", solves.solves)
         .set("viscous_iterations_mean", solves.solves > 0 ? static_cast<double>(solves.iterations) /
                                                                 static_cast<double>(solves.solves)

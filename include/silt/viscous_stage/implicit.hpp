@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
@@ -18,6 +19,7 @@
 #include <silt/linear/row_blocks.hpp>
 #include <span>
 #include <sstream>
+#include <stdexcept>
 #include <type_traits>
 #include <vector>
 
@@ -47,6 +49,16 @@ namespace silt::viscous_stage {
 /// mean of the start and solved velocities. Symplectic solves after each of its velocity
 /// updates (dt/2, then dt), before the positions that use the new velocity.
 ///
+/// `explicit_below` > 0 splits the pairs (for per-particle viscosities, a rheology: the
+/// field::DynamicViscosity the gradient pass sets): a pair whose smaller viscosity
+/// min(eta_i, eta_j) lies below it (a boundary neighbour shows eta_i) is left to the force
+/// pass, explicit, and the solve covers the others; a particle below it has no entries and
+/// keeps v*. A water phase beside a stiff sediment then costs the solve nothing. The step
+/// keeps the explicit bound of those pairs, 0.125 h^2 rho_min / (2 explicit_below) (their
+/// harmonic-mean eta is below twice the smaller), rho_min the least rest density of the
+/// materials (explicit_kinematic_viscosity, for the force pass). With it, picard_iterations must be
+/// 0: the split follows eta.
+///
 /// The system it solves on gives particles(), kernel(), neighbours() (for_each_neighbour),
 /// materials() (viscous_acceleration: the pair term whose value for v_ij = e_x is c_ij e_x),
 /// boundary() (viscous_velocity), pair_constants(), evaluate_gradients(), steps() and time().
@@ -58,6 +70,7 @@ struct Implicit {
   double tolerance = 1e-8;    ///< ||b - A v|| / ||b|| at which CG stops, in (0, 0.1]
   int max_iterations = 2000;  ///< CG iterations before the solve counts as failed, >= 1
   int picard_iterations = 0;  ///< extra solves with eta from the solved velocity, in [0, 10]
+  double explicit_below = 0;  ///< Pa s: pairs of smaller eta are explicit (above), >= 0
 
   /// The matrix, right-hand side, CG work vectors and statistics, kept from solve to solve.
   template <int Dim, class Scalar>
@@ -129,19 +142,60 @@ struct Implicit {
     });
   }
 
+  /// Whether the force pass takes pair (i, j) (i fluid) explicitly: its smaller viscosity is
+  /// below explicit_below (never where the composition has no per-particle viscosity).
+  template <class System>
+  [[nodiscard]] bool explicit_pair(const System& system, Index i, Index j, bool fluid_j) const {
+    if constexpr (System::template has_field<field::DynamicViscosity>) {
+      if (!(explicit_below > 0)) return false;
+      const auto& eta = system.particles().template get<field::DynamicViscosity>();
+      return explicit_row(system, i) ||
+             (fluid_j && eta[j] < static_cast<typename System::scalar_type>(explicit_below));
+    } else {
+      return false;
+    }
+  }
+  /// Whether every pair of fluid particle i is explicit: eta_i below explicit_below.
+  template <class System>
+  [[nodiscard]] bool explicit_row(const System& system, Index i) const {
+    if constexpr (System::template has_field<field::DynamicViscosity>) {
+      const auto& eta = system.particles().template get<field::DynamicViscosity>();
+      return eta[i] < static_cast<typename System::scalar_type>(explicit_below);
+    } else {
+      return false;
+    }
+  }
+  /// The largest kinematic viscosity among the explicit pairs, m^2/s, for the force pass's
+  /// explicit viscous bound: 2 explicit_below / rho_min (0 without a split).
+  template <class System>
+  [[nodiscard]] double explicit_kinematic_viscosity(const System& system) const {
+    if (!(explicit_below > 0) || !System::template has_field<field::DynamicViscosity>) return 0;
+    double rho_min = std::numeric_limits<double>::max();
+    for (std::uint8_t phase = 0; phase < System::Materials::count; ++phase)
+      rho_min = std::min(rho_min, static_cast<double>(system.rest_density(phase)));
+    return 2 * explicit_below / rho_min;
+  }
+
   void validate() const {
     require_in_range("viscous_stage::Implicit.tolerance", tolerance, 0.0, 0.1, true);
     require_in_range("viscous_stage::Implicit.max_iterations", max_iterations, 1, 1e7);
     require_in_range("viscous_stage::Implicit.picard_iterations", picard_iterations, 0, 10);
+    require_non_negative("viscous_stage::Implicit.explicit_below", explicit_below);
+    if (explicit_below > 0 && picard_iterations > 0)
+      throw std::invalid_argument(
+          "viscous_stage::Implicit: explicit_below > 0 needs picard_iterations = 0 (the split "
+          "of the pairs follows eta, which a Picard iteration changes after the force pass)");
   }
 
  private:
   /// Fills the workspace with M + dt K, its diagonal and the right-hand side M v* + dt K_w v_w,
   /// in one pass: each block of rows gets the fluid neighbours of its fluid particles (boundary
-  /// rows are the identity and have none). Each w_ij comes from the materials' viscous pair
-  /// term, which is c_ij v_ij: its value for v_ij = e_x gives c_ij (<= 0).
+  /// rows are the identity and have none), less the pairs left to the force pass. Each w_ij comes
+  /// from the materials' viscous pair term, which is c_ij v_ij: its value for v_ij = e_x gives c_ij
+  /// (<= 0).
   template <class System, int Dim, class Scalar>
-  static void assemble(const System& system, Workspace<Dim, Scalar>& workspace, Scalar dt) {
+  void assemble(const System& system, Workspace<Dim, Scalar>& workspace, Scalar dt) const {
+    const bool split = explicit_below > 0;
     using VecType = Vec<Dim, Scalar>;
     const auto& particles = system.particles();
     const auto& x = particles.template get<field::Position>();
@@ -170,6 +224,12 @@ struct Implicit {
           block.end_row();
           continue;
         }
+        if (split && explicit_row(system, i)) {  // v = v*
+          matrix.diagonal[i] = m[i];
+          workspace.rhs[i] = m[i] * workspace.predicted[i];
+          block.end_row();
+          continue;
+        }
         const auto& k = constants[materials.phase_of(i, particles)];
         Scalar diagonal = m[i];
         VecType rhs = m[i] * workspace.predicted[i];
@@ -178,6 +238,7 @@ struct Implicit {
           if constexpr (!System::Boundary::in_sph_sums) {
             if (!fluid_j) return;  // walls outside the sums carry no viscous term
           }
+          if (split && explicit_pair(system, i, j, fluid_j)) return;  // the force pass's
           const VecType grad_w = kernel.gradient_factor(std::sqrt(r_sq)) * r_ij;
           const Pair<Dim, Scalar> pair{i,      j,      r_ij, r_sq, grad_w, unit,
                                        rho[i], rho[j], p[i], p[j], m[j],   k};

@@ -29,8 +29,8 @@ struct PairRateSums {
 
 /// The pair terms of one force evaluation, in the order they are summed: the wall force where
 /// walls are outside the SPH sums, continuity (materials), pressure (materials), viscosity
-/// (materials, unless the viscous stage is implicit), turbulence, density diffusion (within one
-/// material), and the pair's |mu_ij| for the time step.
+/// (materials, unless the viscous stage is implicit and solves the pair), turbulence, density
+/// diffusion (within one material), and the pair's |mu_ij| for the time step.
 template <class System>
 struct PairRates {
   using Scalar = typename System::scalar_type;
@@ -66,8 +66,12 @@ struct PairRates {
         i,      j,      r_ij, r_sq, grad_w, v[i] - boundary.viscous_velocity(j, fluid_j, particles),
         rho[i], rho[j], p[i], p[j], m[j],   k};
     sums.acc -= materials.pressure_acceleration(pair, fluid_j, particles);
-    if constexpr (!System::implicit_viscosity)
+    if constexpr (!System::implicit_viscosity) {
       sums.acc += materials.viscous_acceleration(pair, fluid_j, particles);
+    } else {
+      if (system.viscous_stage().explicit_pair(system, i, j, fluid_j))
+        sums.acc += materials.viscous_acceleration(pair, fluid_j, particles);
+    }
     if constexpr (System::Turbulence::enabled)
       sums.acc += system.turbulence().pair_acceleration(pair, particles);
     if constexpr (System::Diffusion::enabled) {
@@ -82,9 +86,9 @@ struct PairRates {
 /// Sets every particle's acceleration (gravity included; zero for boundary particles) and
 /// density rate from the pair terms, and returns the stable step of Monaghan & Kos (1999):
 /// CFL min over fluid i of sqrt(h / |a_i|) and h / (c_0 + max_j |mu_ij|), capped by the
-/// explicit viscous bound unless the viscous stage is implicit. With System::symmetric_force_pass
-/// each pair is visited once and its rates added to both particles (grad_j W_ji = -grad_i W_ij);
-/// otherwise every particle gathers over its own neighbours.
+/// explicit viscous bound (with an implicit stage, of the pairs it leaves explicit). With
+/// System::symmetric_force_pass each pair is visited once and its rates added to both particles
+/// (grad_j W_ji = -grad_i W_ij); otherwise every particle gathers over its own neighbours.
 template <class System>
 typename System::scalar_type force_pass(System& system) {
   using Scalar = typename System::scalar_type;
@@ -209,7 +213,12 @@ typename System::scalar_type force_pass(System& system) {
   }
 
   Scalar dt = static_cast<Scalar>(system.config().cfl) * std::min(min_dt_force, min_dt_acoustic);
-  const double nu_max = System::implicit_viscosity ? 0.0 : materials.max_kinematic_viscosity();
+  // The explicit viscous bound: of every pair, or of those an implicit stage leaves explicit.
+  double nu_max = 0;
+  if constexpr (System::implicit_viscosity)
+    nu_max = system.viscous_stage().explicit_kinematic_viscosity(system);
+  else
+    nu_max = materials.max_kinematic_viscosity();
   if (nu_max > 0) dt = std::min(dt, time_step::viscous_bound(h, nu_max));
   return dt;
 }
