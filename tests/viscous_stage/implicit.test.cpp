@@ -136,57 +136,44 @@ TEST_CASE("Implicit and explicit viscosity agree on Newtonian Poiseuille flow",
   }
 }
 
+// With explicit_below at 5 mu_p the sheared layers by the walls (eta about 1.3 mu_p there) go
+// to the force pass and the plug (15 mu_p) to the solve; the split run agrees with the explicit
+// one within the same 1%. It fails without the force pass's share (no viscosity by the walls)
+// or with both (the walls' pairs counted twice).
 TEST_CASE("Implicit and explicit viscosity agree on Bingham Poiseuille flow",
           "[viscous_stage][physics][rheology]") {
   const silt::test::Channel channel{gap, plug_force, 10};
   const silt::rheology::Bingham bingham = bingham_plug();
   using Viscosity = silt::viscosity::Rheological<silt::rheology::Bingham>;
+  using ImplicitSolver = ChannelSolver<Viscosity, silt::viscous_stage::Implicit>;
   auto config = channel.config();
   config.fixed_time_step = viscous_bound(channel.spacing(), bingham.eta_max / rho);
-  const auto run = [&](auto solver) {
+  const auto run = [&](auto& solver) {
     while (solver.time() < 0.6) solver.step();
     return velocity_by_id(solver);
   };
-  const auto explicit_v =
-      run(ChannelSolver<Viscosity>(config, channel.scene(), slow_sound(), Viscosity{bingham}));
-  const auto implicit_v = run(ChannelSolver<Viscosity, silt::viscous_stage::Implicit>(
-      config, channel.scene(), slow_sound(), Viscosity{bingham}));
-  const double difference = relative_difference(implicit_v, explicit_v);
-  INFO("steady state: implicit against explicit " << difference);
-  CHECK(difference < 0.01);
-}
-
-// explicit_below splits the pairs: in the Bingham channel above, with the split at 5 mu_p, the
-// sheared layers by the walls (eta about 1.3 mu_p there) go to the force pass and the plug
-// (15 mu_p) to the solve. At the explicit bound of eta_max the split run agrees with the
-// explicit one within the 1% the whole implicit one does. It fails without the force pass's
-// share (no viscosity by the walls) or with both (the walls' pairs counted twice).
-TEST_CASE("Implicit viscosity split at explicit_below agrees with the explicit term",
-          "[viscous_stage][physics][rheology]") {
-  const silt::test::Channel channel{gap, plug_force, 10};
-  const silt::rheology::Bingham bingham = bingham_plug();
-  using Viscosity = silt::viscosity::Rheological<silt::rheology::Bingham>;
-  auto config = channel.config();
-  config.fixed_time_step = viscous_bound(channel.spacing(), bingham.eta_max / rho);
-  silt::viscous_stage::Implicit split;
-  split.explicit_below = 5 * mu_p;
   ChannelSolver<Viscosity> explicit_solver(config, channel.scene(), slow_sound(),
                                            Viscosity{bingham});
-  ChannelSolver<Viscosity, silt::viscous_stage::Implicit> split_solver(
-      config, channel.scene(), slow_sound(), Viscosity{bingham}, split);
-  while (explicit_solver.time() < 0.6) explicit_solver.step();
-  while (split_solver.time() < 0.6) split_solver.step();
-  const double difference =
-      relative_difference(velocity_by_id(split_solver), velocity_by_id(explicit_solver));
+  ImplicitSolver implicit_solver(config, channel.scene(), slow_sound(), Viscosity{bingham});
+  const auto explicit_v = run(explicit_solver);
+  const double difference = relative_difference(run(implicit_solver), explicit_v);
+  INFO("steady state: implicit against explicit " << difference);
+  CHECK(difference < 0.01);
+
+  silt::viscous_stage::Implicit split;
+  split.explicit_below = 5 * mu_p;
+  ImplicitSolver split_solver(config, channel.scene(), slow_sound(), Viscosity{bingham}, split);
+  const double split_difference = relative_difference(run(split_solver), explicit_v);
   const auto& p = split_solver.particles();
   const auto& eta = p.get<silt::field::DynamicViscosity>();
   const auto& kind = p.get<silt::field::ParticleKind>();
   std::size_t below = 0, above = 0;
   for (std::size_t i = 0; i < p.size(); ++i)
     if (kind[i] == silt::field::Kind::fluid) (eta[i] < split.explicit_below ? below : above) += 1;
-  INFO("steady state: split against explicit "
-       << difference << "; " << below << " fluid particles below the split, " << above << " above");
-  CHECK(difference < 0.01);
+  INFO("split at 5 mu_p against explicit " << split_difference << "; " << below
+                                           << " fluid particles below the split, " << above
+                                           << " above");
+  CHECK(split_difference < 0.01);
   CHECK(below > 0);  // both parts of the split take part
   CHECK(above > 0);
   // The step keeps the explicit bound of the split's pairs, eta below 2 explicit_below.
