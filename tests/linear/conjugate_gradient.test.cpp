@@ -103,6 +103,14 @@ TEST_CASE("Blocked sums do not depend on the thread count", "[viscous_stage][par
     const double t = static_cast<double>(i);
     return Eigen::Array<double, 1, 1>(std::sin(t) * 1e3 + 1.0 / (1.0 + t));
   };
+  using Sum = Eigen::Array<double, 1, 1>;
+  std::vector<Sum> partial;
+  const auto blocked = [&] {
+    return silt::detail::blocked_sum(n, partial,
+                                     [&](std::int64_t first, std::int64_t last, Sum& sum) {
+                                       for (std::int64_t i = first; i < last; ++i) sum += term(i);
+                                     })[0];
+  };
   const int previous = silt::parallel::thread_count();
   const auto plain = [&] {  // one running sum per thread, the threads' sums then added
     return silt::parallel::reduce(
@@ -110,12 +118,12 @@ TEST_CASE("Blocked sums do not depend on the thread count", "[viscous_stage][par
         [](double a, double b) { return a + b; });
   };
   silt::parallel::set_thread_count(1);
-  const double blocked_one = silt::detail::blocked_sum<1>(n, term)[0];
+  const double blocked_one = blocked();
   const double plain_one = plain();
   silt::parallel::set_thread_count(2);
   silt::parallel::set_benching(false);  // both threads on every loop, even on a loaded machine
   REQUIRE(silt::parallel::thread_count() == 2);
-  const double blocked_two = silt::detail::blocked_sum<1>(n, term)[0];
+  const double blocked_two = blocked();
   const double plain_two = plain();
   silt::parallel::set_benching(true);
   silt::parallel::set_thread_count(previous);

@@ -36,16 +36,6 @@ template <class Sums, class Body>
   return total;
 }
 
-/// Sum over i in [0, n) of term(i) (an array of Dim doubles), blocked as above.
-template <int Dim, class Term>
-[[nodiscard]] Eigen::Array<double, Dim, 1> blocked_sum(std::int64_t n, const Term& term) {
-  using Sum = Eigen::Array<double, Dim, 1>;
-  std::vector<Sum> partial;
-  return blocked_sum(n, partial, [&](std::int64_t first, std::int64_t last, Sum& sum) {
-    for (std::int64_t i = first; i < last; ++i) sum += term(i);
-  });
-}
-
 }  // namespace silt::detail
 
 namespace silt::linear {

@@ -143,24 +143,19 @@ struct Implicit {
   }
 
   /// Whether the force pass takes pair (i, j) (i fluid) explicitly: its smaller viscosity is
-  /// below explicit_below (never where the composition has no per-particle viscosity).
+  /// below explicit_below.
   template <class System>
   [[nodiscard]] bool explicit_pair(const System& system, Index i, Index j, bool fluid_j) const {
-    if constexpr (System::template has_field<field::DynamicViscosity>) {
-      if (!(explicit_below > 0)) return false;
-      const auto& eta = system.particles().template get<field::DynamicViscosity>();
-      return explicit_row(system, i) ||
-             (fluid_j && eta[j] < static_cast<typename System::scalar_type>(explicit_below));
-    } else {
-      return false;
-    }
+    return explicit_row(system, i) || (fluid_j && explicit_row(system, j));
   }
-  /// Whether every pair of fluid particle i is explicit: eta_i below explicit_below.
+  /// Whether every pair of fluid particle i is explicit: eta_i below explicit_below (never
+  /// without a split, or where the composition has no per-particle viscosity).
   template <class System>
   [[nodiscard]] bool explicit_row(const System& system, Index i) const {
     if constexpr (System::template has_field<field::DynamicViscosity>) {
       const auto& eta = system.particles().template get<field::DynamicViscosity>();
-      return eta[i] < static_cast<typename System::scalar_type>(explicit_below);
+      return explicit_below > 0 &&
+             eta[i] < static_cast<typename System::scalar_type>(explicit_below);
     } else {
       return false;
     }
@@ -195,7 +190,6 @@ struct Implicit {
   /// (<= 0).
   template <class System, int Dim, class Scalar>
   void assemble(const System& system, Workspace<Dim, Scalar>& workspace, Scalar dt) const {
-    const bool split = explicit_below > 0;
     using VecType = Vec<Dim, Scalar>;
     const auto& particles = system.particles();
     const auto& x = particles.template get<field::Position>();
@@ -224,7 +218,7 @@ struct Implicit {
           block.end_row();
           continue;
         }
-        if (split && explicit_row(system, i)) {  // v = v*
+        if (explicit_row(system, i)) {  // v = v*
           matrix.diagonal[i] = m[i];
           workspace.rhs[i] = m[i] * workspace.predicted[i];
           block.end_row();
@@ -238,7 +232,7 @@ struct Implicit {
           if constexpr (!System::Boundary::in_sph_sums) {
             if (!fluid_j) return;  // walls outside the sums carry no viscous term
           }
-          if (split && explicit_pair(system, i, j, fluid_j)) return;  // the force pass's
+          if (explicit_pair(system, i, j, fluid_j)) return;  // the force pass's
           const VecType grad_w = kernel.gradient_factor(std::sqrt(r_sq)) * r_ij;
           const Pair<Dim, Scalar> pair{i,      j,      r_ij, r_sq, grad_w, unit,
                                        rho[i], rho[j], p[i], p[j], m[j],   k};
