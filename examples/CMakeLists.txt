@@ -92,6 +92,7 @@ if(SILT_BUILD_TESTS)
     "movable_bed_dam_break|dx_not_a_divisor_of_the_depth|dx = 0.02 m is invalid: must divide 0.05 m|--dx|0.02"
     "movable_bed_dam_break|dx_printed_readably|dx = 0.03 m is invalid: must divide 0.05 m|--dx|0.03"
     "movable_bed_dam_break|dx_above_the_divisor|dx = 0.06 m is invalid: must divide 0.05 m|--dx|0.06"
+    "dam_break_3d|dx_too_coarse|dx = 0.05 m is invalid: at most the box height / 4 = 0.0403 m|--dx|0.05"
     "granular_collapse|dx_too_coarse|dx = 0.03 m is invalid: at most min\\(l0, h0\\) / 4 = 0.00795 m|--dx|0.03"
     "submerged_collapse|dx_too_coarse|dx = 0.03 m is invalid: at most min\\(l0, h0\\) / 4 = 0.012 m|--dx|0.03")
   foreach(case IN LISTS silt_message_cases)
@@ -105,6 +106,7 @@ if(SILT_BUILD_TESTS)
   endforeach()
   # --help states each example's dx rule; --version names silt's version and exits 0.
   foreach(case "water_dam_break|at most L / 4 = 0.25 m" "movable_bed_dam_break|must divide 0.05 m"
+          "dam_break_3d|at most the box height / 4"
           "granular_collapse|at most min\\(l0, h0\\) / 4"
           "submerged_collapse|at most min\\(l0, h0\\) / 4")
     string(REPLACE "|" ";" case "${case}")
@@ -116,10 +118,23 @@ if(SILT_BUILD_TESTS)
         -P ${check_command})
   endforeach()
   foreach(example water_dam_break movable_bed_dam_break granular_collapse submerged_collapse
-          score_profiles 01_compose_a_solver)
+          dam_break_3d score_profiles 01_compose_a_solver)
     add_test(NAME example.${example}.version
       COMMAND ${CMAKE_COMMAND} "-DCMD=$<TARGET_FILE:${example}>;--version" -DCODE=0
         "-DEXPECT=^${example} \\(silt ${PROJECT_VERSION}\\)$" -P ${check_command})
+  endforeach()
+  # dam_break_3d: outputs at its coarsest resolution, and command-line rejections.
+  add_test(NAME example.dam_break_3d.smoke
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dam_break_3d> -DMODE=smoke
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smoke_dam_break_3d
+      "-DARGS=--dx;0.04;--t-end;0.01;--frames-every;0.005;--threads;2"
+      "-DKEYS=${silt_summary_keys};tank_length_m;column_length_m;column_height_m;state_hash"
+      "-DFILES=gauges.csv;frames.pvd;frames/frame_000000.vtu" -P ${check})
+  foreach(bad "--dx;0.05" "--dx;0" "--smoothing-ratio;0.5" "--sound-speed-factor;0")
+    string(REPLACE ";" "_" name "${bad}")
+    add_test(NAME "example.dam_break_3d.rejects${name}"
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dam_break_3d> -DMODE=bad_flag
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_dam_break_3d "-DARGS=${bad}" -P ${check})
   endforeach()
   # granular_collapse: outputs at a coarse resolution, and command-line rejections.
   add_test(NAME example.granular_collapse.smoke

@@ -11,11 +11,11 @@
 #   <figures>/water_dam_break_front.png, granular_collapse_front.png,
 #   granular_collapse_runout_law.png,
 #   movable_bed_t{0.25,0.5,0.75,1}.png, movable_bed_front.png,
-#   submerged_collapse_{profiles,front,pore_pressure}.png
-# The page's text is written by hand from these. About 53 minutes on 2 threads of an idle
+#   submerged_collapse_{profiles,front,pore_pressure}.png, dam_break_3d_gauges.png
+# The page's text is written by hand from these. About 80 minutes on 2 threads of an idle
 # 2-core machine (granular l0/100 about 10 min, the dx = 0.005 m movable bed about 16 min,
-# the 2 mm submerged collapse about 7 min, the water dam break at L/50 half a minute). Works
-# from any current folder.
+# the 2 mm submerged collapse about 7 min, the 3D dam break about 19 min at dx = 0.0322 m and
+# 9 min at 0.04 m, the water dam break at L/50 half a minute). Works from any current folder.
 #
 # Usage: bash scripts/validation.sh [--quick]
 #   --quick  every run coarse and short (a smoke check of the whole chain, about a minute after
@@ -60,7 +60,7 @@ cmake -S . -B "$build_dir" -DCMAKE_BUILD_TYPE=Release -DSILT_WARNINGS_AS_ERRORS=
   -DSILT_BUILD_EXAMPLES=ON -DSILT_BUILD_BENCHMARKS=OFF -DSILT_BUILD_TESTS=OFF
 silt_phase "Building the examples with $jobs jobs"
 cmake --build "$build_dir" -j "$jobs" --target water_dam_break granular_collapse \
-  movable_bed_dam_break submerged_collapse score_profiles
+  movable_bed_dam_break submerged_collapse dam_break_3d score_profiles
 mkdir -p "$out_dir" "$figure_dir"
 
 # Resolutions and end times; --quick shrinks every run.
@@ -70,6 +70,7 @@ if ((quick)); then
   gc_aspects=(0.5 3) gc_aspect_dx=(0.0053 0.0053) gc_aspect_short=(--t-end 0.05)
   mb_dx=0.05 mb_fine_dx=0.025 mb_t=0.3 mb_fine_t=0.3 mb_explicit_t=0.3
   sc_dx=(0.006 0.008 0.01) sc_short=(--t-end 0.7)
+  marin_short=(--t-end 0.3)
 else
   wdb_dx=(0.04 0.02) wdb_short=()
   gc_dx=(0.00212 0.00106 0.00053) gc_short=()
@@ -78,6 +79,7 @@ else
   gc_aspect_dx=(0.00106 0.00106 0.00106 0.00212 0.00212 0.00424)
   mb_dx=0.01 mb_fine_dx=0.005 mb_t=1.1 mb_fine_t=0.5 mb_explicit_t=1
   sc_dx=(0.002 0.003 0.004) sc_short=()
+  marin_short=()
 fi
 
 # run NAME EXAMPLE [FLAGS...]: one run into <out>/NAME.
@@ -124,6 +126,10 @@ run sc_4mm_implicit submerged_collapse --dx "${sc_dx[2]}" --viscous-stage implic
   "${sc_short[@]}"
 run sc_4mm_implicit_1e4 submerged_collapse --dx "${sc_dx[2]}" --viscous-stage implicit \
   --eta-max 1e4 "${sc_short[@]}"
+
+# 3D dam break against a box (Kleefsman et al. 2005): the default dx = 0.0322 m and 0.04 m.
+run marin_0322 dam_break_3d "${marin_short[@]}"
+run marin_04 dam_break_3d --dx 0.04 "${marin_short[@]}"
 
 silt_phase "Scoring the movable-bed profiles against the reference run (score_profiles)"
 scores="$out_dir/movable_bed_scores.csv"
@@ -252,6 +258,16 @@ for name in ["sc_2mm", "sc_3mm", "sc_4mm", "sc_4mm_eta_100", "sc_4mm_implicit",
     lines.append(f'| {name}: {s["viscous_stage"]}, eta_max {s["eta_max_pa_s"]:g} Pa s | '
                  f'{s["particles"]} | {s["steps"]} | {s["wall_seconds"]:.3g} | {r} | '
                  f'{g(s["front_error_max"], 2)} / {g(s["front_error_mean"], 2)} | {pressure} |')
+lines += ["", "## 3D dam break against a box (against ../shared/data/kleefsman2005)", "",
+          "| run | particles | steps | wall s | mean abs error H1 / H2 / H3 / H4 (m) | 2 cm arrival H1 / H2 / H3 (s) |",
+          "|---|---:|---:|---:|---|---|"]
+for name in ["marin_0322", "marin_04"]:
+    s = summary(name)
+    errors = " / ".join(g(s.get(f"mean_abs_error_H{k}_m"), 2) for k in range(1, 5))
+    arrivals = " / ".join(g(s[f"arrival_H{k}_s"], 2) for k in range(1, 4))
+    lines.append(f'| {name}: dx = {s["dx"]:g} m, h/dx = {s["smoothing_ratio"]:g}, '
+                 f'{s["simulated_seconds"]:.2g} s | {s["particles"]} | {s["steps"]} | '
+                 f'{s["wall_seconds"]:.3g} | {errors} | {arrivals} |')
 open(f"{out}/validation_tables.md", "w").write("\n".join(lines) + "\n")
 print("\n".join(lines))
 EOF
@@ -283,5 +299,10 @@ gnuplot -e "files='$out_dir/mb_terzaghi/front.csv $out_dir/mb_fourtakas/front.cs
   -e "reference_title='Ritter (1892)'" -e "xmax=$mb_t" scripts/plot_fronts.gp
 gnuplot -e "run='$out_dir/sc_2mm'" -e "coarse='$out_dir/sc_4mm'" -e "figures='$figure_dir'" \
   -e "data='$data_dir/rondon2011'" scripts/plot_submerged_collapse.gp
+
+gnuplot -e "files='$out_dir/marin_04/gauges.csv $out_dir/marin_0322/gauges.csv'" \
+  -e "titles='SPH,\ dx\ 0.04\ m SPH,\ dx\ 0.0322\ m'" \
+  -e "measured='$data_dir/kleefsman2005/water_heights.tsv'" \
+  -e "out='$figure_dir/dam_break_3d_gauges.png'" scripts/plot_gauges.gp
 
 silt_phase "Validation done in $(($(date +%s) - start)) s: $out_dir/validation_tables.md, $figure_dir"
