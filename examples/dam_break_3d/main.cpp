@@ -12,6 +12,7 @@
 #include <sstream>
 #include <string>
 
+#include "../common/water_options.hpp"
 #include "dam_break_3d.hpp"
 
 int main(int argc, char** argv) {
@@ -26,11 +27,7 @@ int main(int argc, char** argv) {
                                "Water column 0.55 m high released against a box in a 3.22 m tank "
                                "(MARIN, Kleefsman et al. 2005).",
                                defaults);
-    cli.add_option("--artificial-viscosity", setup.artificial_viscosity,
-                   "Monaghan's alpha (dimensionless)", 0.0, 1.0);
-    cli.add_option("--sound-speed-factor", setup.sound_speed_factor,
-                   "c_0 as a multiple of sqrt(2 g H), the largest free-fall speed", 1.0, 100.0);
-    cli.add_option("--smoothing-ratio", setup.smoothing_ratio, "h / dx", 1.0, 4.0);
+    silt::examples::add_water_options(cli, setup);
     cli.append_help("--dx", setup.dx_rule() + "; lengths are rounded to whole spacings");
     if (!cli.parse(argc, argv)) {
       std::cout << cli.exit_text();

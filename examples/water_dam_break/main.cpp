@@ -8,6 +8,7 @@
 #include <silt/io/atomic_file.hpp>
 #include <sstream>
 
+#include "../common/water_options.hpp"
 #include "water_dam_break.hpp"
 
 int main(int argc, char** argv) {
@@ -22,11 +23,7 @@ int main(int argc, char** argv) {
         "water_dam_break", "Water column L wide, 2L high, collapsing in a tank 4L long.", defaults);
     cli.add_option("--column-width", setup.column_width, "column width L in m",
                    silt::app::Range::above(0));
-    cli.add_option("--artificial-viscosity", setup.artificial_viscosity,
-                   "Monaghan's alpha (dimensionless)", 0.0, 1.0);
-    cli.add_option("--sound-speed-factor", setup.sound_speed_factor,
-                   "c_0 as a multiple of sqrt(2 g H), the largest free-fall speed", 1.0, 100.0);
-    cli.add_option("--smoothing-ratio", setup.smoothing_ratio, "h / dx", 1.0, 4.0);
+    silt::examples::add_water_options(cli, setup);
     cli.append_help("--dx", setup.dx_rule() + " for the default L; default L/50");
     if (!cli.parse(argc, argv)) {
       std::cout << cli.exit_text();
