@@ -32,7 +32,6 @@ namespace silt::examples {
 struct MarinDamBreak {
   using Solver = silt::Solver<3, diffusion::DeltaSph>;
   static constexpr double g = 9.81;
-  static constexpr double column_height_nominal = 0.55;  ///< m
 
   double dx = 0.0322;                 ///< particle spacing, m: 3.22 m / 100
   double sound_speed_factor = 10.0;   ///< c_0 / sqrt(2 g H)
