@@ -223,7 +223,7 @@ with open(f"{out}/runout_law.csv", "w") as table:
                      f'{s["steps"]} | {s["wall_seconds"]:.3g} | {r:.3f} | {law:.3f} | '
                      f'{r / law:.2f} | {s["final_height_m"] / l0:.3f} | '
                      f'{s["final_height_m"] / h0:.2f} | {g(s["stop_time_s"], 2)} | '
-                     f'{g(s["stop_time_s"] / s["time_scale_s"], 2)} |')
+                     f'{g(s["stop_time_s"] and s["stop_time_s"] / s["time_scale_s"], 2)} |')
 lines.append("")
 
 scores = {}
@@ -264,7 +264,8 @@ lines += ["", "## 3D dam break against a box (against ../shared/data/kleefsman20
 for name in ["marin_0322", "marin_04"]:
     s = summary(name)
     errors = " / ".join(g(s.get(f"mean_abs_error_H{k}_m"), 2) for k in range(1, 5))
-    arrivals = " / ".join(g(s[f"arrival_H{k}_s"], 2) for k in range(1, 4))
+    arrivals = " / ".join(g(s[f"arrival_H{k}_s"] if s[f"arrival_H{k}_s"] >= 0 else None, 2)
+                          for k in range(1, 4))  # -1: the gauge stayed dry
     lines.append(f'| {name}: dx = {s["dx"]:g} m, h/dx = {s["smoothing_ratio"]:g}, '
                  f'{s["simulated_seconds"]:.2g} s | {s["particles"]} | {s["steps"]} | '
                  f'{s["wall_seconds"]:.3g} | {errors} | {arrivals} |')
