@@ -130,6 +130,10 @@ if(SILT_BUILD_TESTS)
       "-DARGS=--dx;0.04;--t-end;0.01;--frames-every;0.005;--threads;2"
       "-DKEYS=${silt_summary_keys};tank_length_m;column_length_m;column_height_m;state_hash"
       "-DFILES=gauges.csv;frames.pvd;frames/frame_000000.vtu" -P ${check})
+  add_test(NAME example.dam_break_3d.restart_is_bit_identical
+    COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dam_break_3d> -DMODE=restart
+      -DOUT=${CMAKE_CURRENT_BINARY_DIR}/restart_dam_break_3d -DCHECKPOINT_EVERY=0.01
+      "-DARGS=--dx;0.04;--t-end;0.03;--frames-every;0;--threads;2" -P ${check})
   foreach(bad "--dx;0.05" "--dx;0" "--smoothing-ratio;0.5" "--sound-speed-factor;0")
     string(REPLACE ";" "_" name "${bad}")
     add_test(NAME "example.dam_break_3d.rejects${name}"

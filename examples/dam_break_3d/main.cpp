@@ -54,7 +54,7 @@ int main(int argc, char** argv) {
     double next_sample = 0;
     const auto report = silt::app::run(solver, options, [&](const auto& s) {
       if (s.time() < next_sample) return;
-      next_sample += 0.01;
+      while (next_sample <= s.time()) next_sample += 0.01;  // also after a restart
       csv << s.time();
       for (int k = 0; k < 4; ++k) {
         const double h = setup.gauge_height(s, k);
@@ -71,8 +71,7 @@ int main(int argc, char** argv) {
     silt::io::write_file_atomically(options.out / "gauges.csv", csv.str());
     auto json = silt::app::summary("dam_break_3d", solver, options, report);
     const auto l = setup.lengths();
-    json.set("smoothing_ratio", setup.smoothing_ratio)
-        .set("tank_length_m", l.tank_length)
+    json.set("tank_length_m", l.tank_length)
         .set("column_length_m", l.column_length)
         .set("column_height_m", l.column_height);
     for (int k = 0; k < 4; ++k)

@@ -45,7 +45,7 @@ int main(int argc, char** argv) {
       if (s.time() < next_sample) return;
       front = setup.front(s);
       front_csv << s.time() << ',' << front << '\n';
-      next_sample += 0.005;  // at least every 0.01 s
+      while (next_sample <= s.time()) next_sample += 0.005;  // also after a restart
     });
 
     silt::io::write_file_atomically(options.out / "front.csv", front_csv.str());
