@@ -22,8 +22,9 @@ namespace silt::examples {
 
 /// The rule "at most <what> / <count>": at least `count` particles across a length.
 [[nodiscard]] inline std::string at_most_rule(const std::string& what, double length, int count) {
+  // The limit in full (0.161 / 4 = 0.04025, not a rounded 0.0403 that breaks it).
   return "at most " + what + " / " + std::to_string(count) + " = " +
-         silt::number_text(length / count, 3) + " m (" + std::to_string(count) +
+         silt::number_text(length / count, 6) + " m (" + std::to_string(count) +
          " particles across)";
 }
 
