@@ -5,12 +5,13 @@
 /// heights, shared by the example program and its test.
 #pragma once
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <fstream>
+#include <limits>
 #include <optional>
 #include <silt/analysis/gauge.hpp>
+#include <silt/analysis/profile_error.hpp>
 #include <silt/silt.hpp>
 #include <sstream>
 #include <string>
@@ -97,10 +98,10 @@ struct MarinDamBreak {
   }
 };
 
-/// The measured heights of ../shared/data/kleefsman2005/water_heights.tsv: t, H1-H4, m.
+/// The measured heights of ../shared/data/kleefsman2005/water_heights.tsv: each gauge's
+/// (t, height) points, s and m.
 struct MarinData {
-  std::vector<double> t;
-  std::array<std::vector<double>, 4> height;
+  std::array<std::vector<analysis::ProfilePoint>, 4> gauges;
 
   /// The table under `directory`/kleefsman2005, or nothing where it is missing.
   static std::optional<MarinData> load(const std::string& directory) {
@@ -114,22 +115,23 @@ struct MarinData {
       double t = 0;
       std::array<double, 4> h{};
       if (!(row >> t >> h[0] >> h[1] >> h[2] >> h[3])) continue;
-      data.t.push_back(t);
-      for (std::size_t k = 0; k < 4; ++k) data.height[k].push_back(h[k]);
+      for (std::size_t k = 0; k < 4; ++k) data.gauges[k].push_back({t, h[k]});
     }
-    if (data.t.empty()) return std::nullopt;
+    if (data.gauges[0].empty()) return std::nullopt;
     return data;
   }
 
-  /// Gauge k's measured height at time t, linear between rows (t within the table).
+  /// The last measured time, s.
+  [[nodiscard]] double end_time() const { return gauges[0].back().x; }
+  /// Gauge k's measured height at `time`, linear between rows (analysis::height_at), m.
   [[nodiscard]] double at(int k, double time) const {
-    const auto& h = height[static_cast<std::size_t>(k)];
-    const auto upper = std::upper_bound(t.begin(), t.end(), time);
-    if (upper == t.begin()) return h.front();
-    if (upper == t.end()) return h.back();
-    const auto i = static_cast<std::size_t>(upper - t.begin());
-    const double w = (time - t[i - 1]) / (t[i] - t[i - 1]);
-    return h[i - 1] + w * (h[i] - h[i - 1]);
+    return analysis::height_at(gauges[static_cast<std::size_t>(k)], time);
+  }
+  /// The first measured time at which gauge k reads more than `level`, s (infinity if never).
+  [[nodiscard]] double first_above(int k, double level) const {
+    for (const auto& point : gauges[static_cast<std::size_t>(k)])
+      if (point.height > level) return point.x;
+    return std::numeric_limits<double>::infinity();
   }
 };
 

@@ -55,17 +55,17 @@ int main(int argc, char** argv) {
     const auto report = silt::app::run(solver, options, [&](const auto& s) {
       if (s.time() < next_sample) return;
       while (next_sample <= s.time()) next_sample += 0.01;  // also after a restart
+      const bool compare = data && s.time() <= data->end_time();
       csv << s.time();
       for (int k = 0; k < 4; ++k) {
         const double h = setup.gauge_height(s, k);
         csv << ',' << h;
         if (h > 0.02 && arrival[static_cast<std::size_t>(k)] < 0)
           arrival[static_cast<std::size_t>(k)] = s.time();
-        if (data && s.time() <= data->t.back())
-          abs_error[static_cast<std::size_t>(k)] += std::abs(h - data->at(k, s.time()));
+        if (compare) abs_error[static_cast<std::size_t>(k)] += std::abs(h - data->at(k, s.time()));
       }
       csv << '\n';
-      if (data && s.time() <= data->t.back()) ++compared;
+      if (compare) ++compared;
     });
 
     silt::io::write_file_atomically(options.out / "gauges.csv", csv.str());

@@ -80,11 +80,7 @@ TEST_CASE("The reservoir drains and the surge reaches H3 as measured by Kleefsma
     INFO("t = " << solver.time() << " s: drawdown " << drawdown << " m, measured " << measured);
     CHECK(drawdown == Approx(measured).margin(0.015));
   }
-  const double measured_arrival = [&] {
-    for (std::size_t i = 0; i < data->t.size(); ++i)
-      if (data->height[2][i] > 0.02) return data->t[i];
-    return 1e300;
-  }();
+  const double measured_arrival = data->first_above(2, 0.02);
   INFO("H3 passes 2 cm at " << arrival << " s, measured " << measured_arrival << " s");
   CHECK(arrival > 0);
   CHECK(arrival == Approx(measured_arrival).margin(0.1));
@@ -96,16 +92,12 @@ TEST_CASE("The measured MARIN heights load with the README's gauge names", "[exa
   // README: 740 rows every 0.01 s from 0 to 7.39 s; H4 in the reservoir starts near 0.55 m;
   // H3, the gauge nearest the gate, is the first of H1-H3 to pass 5 mm (about 0.19 s), H1,
   // behind the box, the last (about 0.91 s).
-  REQUIRE(data->t.size() == 740);
-  CHECK(data->t.back() == Approx(7.39));
+  REQUIRE(data->gauges[0].size() == 740);
+  CHECK(data->end_time() == Approx(7.39));
   CHECK(data->at(3, 0.0) == Approx(0.55).margin(0.01));
-  const auto first_wet = [&](int k) {
-    for (std::size_t i = 0; i < data->t.size(); ++i)
-      if (data->height[static_cast<std::size_t>(k)][i] > 0.005) return data->t[i];
-    return 1e300;
-  };
-  CHECK(first_wet(2) == Approx(0.19).margin(0.02));
-  CHECK(first_wet(1) == Approx(0.35).margin(0.02));
-  CHECK(first_wet(0) == Approx(0.91).margin(0.02));
-  CHECK(data->at(0, 0.005) == Approx(0.5 * (data->height[0][0] + data->height[0][1])));
+  CHECK(data->first_above(2, 0.005) == Approx(0.19).margin(0.02));
+  CHECK(data->first_above(1, 0.005) == Approx(0.35).margin(0.02));
+  CHECK(data->first_above(0, 0.005) == Approx(0.91).margin(0.02));
+  const auto& h1 = data->gauges[0];
+  CHECK(data->at(0, 0.005) == Approx(0.5 * (h1[0].height + h1[1].height)));
 }
