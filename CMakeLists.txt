@@ -13,6 +13,7 @@ option(SILT_WARNINGS_AS_ERRORS "Treat warnings in silt's own tests, examples and
 # As Eigen's EIGEN_BUILD_CMAKE_PACKAGE: a project that vendors silt (add_subdirectory) installs
 # nothing of it unless it asks.
 option(SILT_INSTALL "Generate silt's install rules (headers, package config)" ${PROJECT_IS_TOP_LEVEL})
+option(SILT_WITH_MPI "Build silt::distributed (MPI domain decomposition; Debian libopenmpi-dev) and its mpirun tests" OFF)
 set(SILT_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared/data" CACHE PATH
     "Folder holding the measured data sets (koshizuka_oka1996/, rondon2011/)")
 
@@ -29,6 +30,14 @@ target_link_libraries(silt INTERFACE Eigen3::Eigen)
 # silt/core/parallel.hpp runs loops on std::threads.
 find_package(Threads REQUIRED)
 target_link_libraries(silt INTERFACE Threads::Threads)
+
+# silt/distributed/: the MPI decomposition (distributed::Mpi). Optional: silt::silt needs no MPI.
+if(SILT_WITH_MPI)
+  find_package(MPI 3.1 REQUIRED COMPONENTS CXX)
+  add_library(silt_distributed INTERFACE)
+  add_library(silt::distributed ALIAS silt_distributed)
+  target_link_libraries(silt_distributed INTERFACE silt MPI::MPI_CXX)
+endif()
 
 # Install: headers, exported target, package config (find_package(silt CONFIG)).
 if(SILT_INSTALL)

@@ -18,3 +18,11 @@ endif()
 add_executable(accuracy_cost accuracy_cost.cpp)
 target_link_libraries(accuracy_cost PRIVATE silt::silt)
 silt_project_options(accuracy_cost)
+
+# Distributed scaling (SILT_WITH_MPI): a plain program run under mpirun, docs/scaling.md.
+if(SILT_WITH_MPI)
+  add_executable(distributed_steps distributed_steps.cpp)
+  target_link_libraries(distributed_steps PRIVATE silt::distributed)
+  target_include_directories(distributed_steps PRIVATE ${PROJECT_SOURCE_DIR}/examples)
+  silt_project_options(distributed_steps)
+endif()

@@ -26,6 +26,9 @@ foreach(source IN LISTS silt_test_sources)
     LABELS ${label} ENVIRONMENT SILT_NUM_THREADS=1)
 endforeach()
 add_subdirectory(package)
+if(SILT_WITH_MPI)
+  add_subdirectory(distributed)
+endif()
 
 # The header layering of docs/architecture.md: no include runs upward, no include cycle.
 add_test(NAME "layering: headers include only lower layers, with no cycle"
@@ -61,7 +64,8 @@ set(silt_compile_fail_cases
   "bad_viscous_stage|the viscous-stage policy does not satisfy silt::ViscousStagePolicy"
   "bad_phases|the phase policy does not satisfy silt::PhasePolicy"
   "bad_effective_pressure|the effective-pressure policy does not satisfy silt::EffectivePressurePolicy"
-  "bad_transport|the transport policy does not satisfy silt::TransportPolicy")
+  "bad_transport|the transport policy does not satisfy silt::TransportPolicy"
+  "bad_decomposition|the decomposition policy does not satisfy silt::DecompositionPolicy")
 foreach(case IN LISTS silt_compile_fail_cases)
   string(REPLACE "|" ";" case "${case}")
   list(GET case 0 name)

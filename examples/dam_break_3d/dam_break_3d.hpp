@@ -61,7 +61,10 @@ struct MarinDamBreak {
   [[nodiscard]] static std::string dx_rule() { return at_most_rule("the box height", 0.161, 4); }
   void validate() const { require_particles_across(dx, "the box height", 0.161, 4); }
 
-  [[nodiscard]] Solver make_solver() const {
+  /// The solver; `S` may add policies to Solver's (a decomposition, say), whose objects come as
+  /// `extra`.
+  template <class S = Solver, class... Extra>
+  [[nodiscard]] S make_solver(const Extra&... extra) const {
     validate();
     const Lengths l = lengths();
     const double half_width = 0.5 * l.tank_width;
@@ -71,7 +74,7 @@ struct MarinDamBreak {
     SolverConfig<3> config;
     config.particle_spacing = dx;
     config.smoothing_ratio = smoothing_ratio;
-    const int layers = static_cast<int>(std::ceil(Solver::Kernel::support_in_h * smoothing_ratio));
+    const int layers = static_cast<int>(std::ceil(S::Kernel::support_in_h * smoothing_ratio));
     scene.add_tank({{0, -half_width, 0}, {l.tank_length, half_width, l.tank_height}}, layers);
     const double box_half_width = 0.5 * l.box_width;
     scene.add_boundary_block(
@@ -79,7 +82,7 @@ struct MarinDamBreak {
     eos::Tait tait;
     tait.speed_of_sound = sound_speed_factor * std::sqrt(2 * g * l.column_height);
     viscosity::Artificial viscosity{artificial_viscosity};
-    Solver solver(config, scene, tait, viscosity);
+    S solver(config, scene, tait, viscosity, extra...);
     solver.initialise_hydrostatic(l.column_height);
     return solver;
   }

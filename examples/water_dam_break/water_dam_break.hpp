@@ -32,7 +32,10 @@ struct WaterDamBreak {
   /// Throws std::invalid_argument if dx breaks dx_rule() (column_width > 0 is the caller's).
   void validate() const { require_particles_across(dx, "L", column_width, 4); }
 
-  [[nodiscard]] Solver make_solver() const {
+  /// The solver; `S` may add policies to Solver's (a decomposition, say), whose objects come as
+  /// `extra`.
+  template <class S = Solver, class... Extra>
+  [[nodiscard]] S make_solver(const Extra&... extra) const {
     validate();
     const double L = column_width, g = 9.81;
     Scene<2> scene(dx);
@@ -40,12 +43,12 @@ struct WaterDamBreak {
     SolverConfig<2> config;
     config.particle_spacing = dx;
     config.smoothing_ratio = smoothing_ratio;
-    const int layers = static_cast<int>(std::ceil(Solver::Kernel::support_in_h * smoothing_ratio));
+    const int layers = static_cast<int>(std::ceil(S::Kernel::support_in_h * smoothing_ratio));
     scene.add_tank({{0, 0}, {4 * L, 3 * L}}, layers);
     eos::Tait tait;
     tait.speed_of_sound = sound_speed_factor * std::sqrt(2 * g * column_height());
     viscosity::Artificial viscosity{artificial_viscosity};
-    Solver solver(config, scene, tait, viscosity);
+    S solver(config, scene, tait, viscosity, extra...);
     solver.initialise_hydrostatic(column_height());
     return solver;
   }

@@ -12,6 +12,7 @@
 #include <silt/core/parallel.hpp>
 #include <silt/core/precision.hpp>
 #include <silt/core/types.hpp>
+#include <silt/decomposition/single_process.hpp>
 #include <silt/diffusion/delta_sph.hpp>
 #include <silt/diffusion/none.hpp>
 #include <silt/effective_pressure/excess_pore_pressure.hpp>

@@ -10,6 +10,8 @@ silt_deps=(g++ cmake make libeigen3-dev catch2 libbenchmark-dev zlib1g-dev)
 # What the test command needs beyond the build: VTK 9's Python reader, with which
 # tests/io/read_frames.py reads the examples' frames (reported skipped without it).
 silt_test_deps=(python3-vtk9)
+# silt::distributed (SILT_WITH_MPI=ON) and its mpirun tests: OpenMPI's headers and launcher.
+silt_mpi_deps=(libopenmpi-dev openmpi-bin)
 
 # Prints a phase heading.
 silt_phase() {

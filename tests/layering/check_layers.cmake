@@ -13,7 +13,7 @@ foreach(folder kernel eos rheology neighbour scene linear)
   set(layer_${folder} 1)
 endforeach()
 foreach(folder viscosity turbulence boundary diffusion transport effective_pressure integrator
-               viscous_stage)
+               viscous_stage decomposition distributed)
   set(layer_${folder} 2)
 endforeach()
 set(layer_phase 3)

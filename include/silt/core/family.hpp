@@ -19,5 +19,6 @@ struct phases {};              ///< Materials in the flow: one fluid, or water a
 struct effective_pressure {};  ///< Pressure that drives the sediment rheology.
 struct viscous_stage {};       ///< How the viscous term is integrated: explicit or implicit.
 struct transport {};           ///< Scalars carried by the flow with rates of their own (none).
+struct decomposition {};       ///< How the particles are shared among processes (one by default).
 
 }  // namespace silt::family

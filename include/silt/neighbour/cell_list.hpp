@@ -108,6 +108,34 @@ class CellList {
     }
   }
 
+  /// Reorders each cell's slots of the last build's `order` by key(order[k]) ascending (keys
+  /// distinct): the order within a cell then depends only on the cell's particles, not on the
+  /// order they came in. An insertion sort: linear where the slots are nearly sorted already.
+  template <class Key>
+  void order_within_cells(std::vector<Index>& order, Key&& key) const {
+    for (std::size_t c = 0; c < cell_count(); ++c) {
+      for (Index k = cell_start_[c] + 1; k < cell_start_[c + 1]; ++k) {
+        const Index moving = order[k];
+        const auto moving_key = key(moving);
+        Index slot = k;
+        for (; slot > cell_start_[c] && key(order[slot - 1]) > moving_key; --slot)
+          order[slot] = order[slot - 1];
+        order[slot] = moving;
+      }
+    }
+  }
+
+  /// The cell coordinates of x, as build() bins it.
+  [[nodiscard]] std::array<Index, Dim> cell_of(const VecT& x) const {
+    std::array<Index, Dim> cell{};
+    for (int d = 0; d < Dim; ++d) {
+      const bool out = config_.periodic[d] &&
+                       !(x[d] >= config_.domain.lower[d] && x[d] < config_.domain.upper[d]);
+      cell[d] = cell_coordinate(d, x[d], out);
+    }
+    return cell;
+  }
+
   /// Calls f(j, r_ij, r_sq) for every j != i with r_sq = |r_ij|^2 < support_radius^2, where
   /// r_ij = x_i - x_j (minimum image on periodic axes). `positions` are the sorted positions the
   /// last build saw. Const and thread-safe; visits neighbours in a fixed order.

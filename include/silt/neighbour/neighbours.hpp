@@ -36,11 +36,17 @@ class Neighbours {
   Neighbours(const typename Grid::Config& grid, Scalar skin) : cells_(grid), skin_(skin) {}
 
   /// Sorts the particles into cells by their positions: every field that is not transient is
-  /// reordered, the transient ones resized; then fills the list (where WithList).
+  /// reordered, the transient ones resized; then fills the list (where WithList). Within a cell
+  /// the particles keep the order they came in, or with `by_id` go in field::Id order, so that
+  /// the order depends only on which particles a cell holds (distributed::Mpi needs this).
   template <class Particles>
-  void sort_particles(Particles& particles) {
+  void sort_particles(Particles& particles, bool by_id = false) {
     const auto& x = particles.template get<silt::field::Position>();
     cells_.build(std::span<const VecT>(x.data(), x.size()), order_);
+    if (by_id) {
+      const auto& id = particles.template get<silt::field::Id>();
+      cells_.order_within_cells(order_, [&](Index p) { return id[p]; });
+    }
     particles.for_each_field([&](auto tag, auto& column) {
       if constexpr (!decltype(tag)::transient)
         apply_permutation(column, std::span<const Index>(order_), buffer_);
@@ -49,6 +55,9 @@ class Neighbours {
     });
     fill(std::span<const VecT>(x.data(), x.size()));
   }
+
+  /// The last sort's permutation: slot k holds the particle that was at order()[k] before it.
+  [[nodiscard]] const std::vector<Index>& order() const { return order_; }
 
   /// Refills the list if a particle has moved more than half its skin since it was filled:
   /// afterwards every traversal sees exactly the neighbours a scan of the cells would give.

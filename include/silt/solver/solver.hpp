@@ -61,6 +61,7 @@ class Solver {
   using EffectivePressure = typename composition::effective_pressure;
   using ViscousStage = typename composition::viscous_stage;
   using Transport = typename composition::transport;
+  using Decomposition = typename composition::decomposition;
   using Particles = typename composition::particles;
   using VecType = Vec<Dim, Scalar>;
   /// The fields the integrator advances from their rates (core/integrated.hpp).
@@ -82,6 +83,9 @@ class Solver {
   static constexpr bool neighbour_list = neighbour_passes > 1;
   /// Whether the force pass visits each pair once and adds its rates to both particles.
   static constexpr bool symmetric_force_pass = !neighbour_list;
+  /// Whether other processes hold part of the particles (a decomposition such as
+  /// distributed::Mpi): particles() is then this process's part and, during a step, its halo.
+  static constexpr bool distributed = Decomposition::distributed;
 
   /// Whether this composition stores particle field Tag.
   template <class Tag>
@@ -107,6 +111,8 @@ class Solver {
     scene_count_ = scene.particles().size();
     neighbours_.sort_particles(particles_);
     detail::check_overlaps(particles_, neighbours_, config_.particle_spacing);
+    decomposition_.adopt(particles_, neighbours_);
+    if constexpr (distributed) fluid_count_ = count_fluid();
   }
 
   /// Whether a failed step() leaves the solver at the state that step started from (the
@@ -120,17 +126,20 @@ class Solver {
   /// below SolverConfig::min_time_step; where restores_last_good_state, the solver is then
   /// back at the state, time and step count the failed step started from.
   Scalar step() {
-    neighbours_.sort_particles(particles_);
+    decomposition_.distribute(particles_, neighbours_);
     const double start_time = time_;
     const std::size_t start_steps = steps_;
     Scalar dt = 0;
     try {
       dt = integrator_.advance(*this);  // an implicit viscous solve may fail inside
+      decomposition_.drop_halo(particles_);
       time_ += static_cast<double>(dt);
       ++steps_;
       last_dt_ = dt;
-      detail::check_step(particles_, domain(), config_, steps_, time_, dt);
+      decomposition_.agree(
+          [&] { detail::check_step(particles_, domain(), config_, steps_, time_, dt); });
     } catch (const SimulationError& error) {
+      decomposition_.drop_halo(particles_);
       if constexpr (restores_last_good_state) {
         integrator_.restore_start(*this);
         time_ = start_time;
@@ -160,12 +169,16 @@ class Solver {
   }
   /// Sets every particle's density to equilibrium at rest, column by column (initial::at_rest):
   /// for layered fluids such as a sediment bed under water, on the scene lattice.
-  void initialise_at_rest() { initial::at_rest(*this); }
+  void initialise_at_rest() {
+    static_assert(!distributed, "initialise_at_rest: the columns may cross processes");
+    initial::at_rest(*this);
+  }
 
   /// Replaces the particle state, the time and the step count (restart from a checkpoint, see
   /// io::read_checkpoint). The particles are the scene's, less those an open face has removed:
   /// without open faces the count must not change.
   void restore_state(Particles particles, double time, std::size_t steps) {
+    static_assert(!distributed, "restore_state: a distributed checkpoint is not supported yet");
     if (particles.size() > scene_count_ ||
         (particles.size() != scene_count_ && !config_.has_open_faces()))
       throw std::invalid_argument(
@@ -174,9 +187,7 @@ class Solver {
     particles_ = std::move(particles);
     time_ = time;
     steps_ = steps;
-    const auto& kind = particles_.template get<field::ParticleKind>();
-    fluid_count_ =
-        static_cast<std::size_t>(std::count(kind.begin(), kind.end(), field::Kind::fluid));
+    fluid_count_ = count_fluid();
     removed_ = scene_count_ - particles_.size();
     neighbours_.sort_particles(particles_);
   }
@@ -186,16 +197,29 @@ class Solver {
   /// Computes every rate (acceleration, density rate, and the rates() of the policies that
   /// have one, after the force pass) for the current state; returns the stable step, within
   /// each policy's time_step_bound() where it has one.
+  /// With a distributed decomposition, call it through step(), which gathers the halo.
   Scalar evaluate_rates() {
+    update_halo();
     const auto& x = particles_.template get<field::Position>();
     neighbours_.refresh(std::span<const VecType>(x.data(), x.size()));
     prepare();
-    if constexpr (wall_pass_v<Boundary>) detail::wall_pass(*this);
-    if constexpr (gradient_pass) evaluate_gradients();
+    if constexpr (wall_pass_v<Boundary>) {
+      detail::wall_pass(*this);
+      update_halo();
+    }
+    if constexpr (gradient_pass) {
+      evaluate_gradients();
+      update_halo();
+    }
     const Scalar force_dt = detail::force_pass(*this);
-    const Scalar dt = detail::policy_rates(*this, policies(), force_dt);
+    const Scalar dt = decomposition_.min(detail::policy_rates(*this, policies(), force_dt));
     return config_.fixed_time_step > 0 ? static_cast<Scalar>(config_.fixed_time_step) : dt;
   }
+  /// Brings the halo's copies of every field up to date (decomposition/concept.hpp): before
+  /// each pass over the neighbours. Nothing without a distributed decomposition.
+  void update_halo() { decomposition_.update_halo(particles_); }
+  /// Whether particle i is this process's own, not a halo copy of another's.
+  [[nodiscard]] bool owns(Index i) const { return decomposition_.owns(i); }
   /// The gradient pass alone (an implicit stage's Picard iterations rerun it).
   void evaluate_gradients() { detail::gradient_pass(*this); }
   /// After a stage has set the velocities from the other forces, before positions move: the
@@ -244,6 +268,7 @@ class Solver {
   [[nodiscard]] const Diffusion& diffusion() const { return diffusion_; }
   [[nodiscard]] const ViscousStage& viscous_stage() const { return viscous_stage_; }
   [[nodiscard]] const Transport& transport() const { return transport_; }
+  [[nodiscard]] const Decomposition& decomposition() const { return decomposition_; }
   /// The implicit viscous solves so far (viscous_stage::Implicit only).
   [[nodiscard]] const auto& viscous_solves() const {
     static_assert(implicit_viscosity, "viscous_solves(): the viscous stage is explicit");
@@ -280,7 +305,8 @@ class Solver {
     else if constexpr (std::is_same_v<G, Phases> && !std::is_same_v<G, Materials>)
       static_cast<void>(given);  // phase::Single: nothing beyond the policies above
     else if constexpr (detail::contains_v<G, Materials, Turbulence, Boundary, Diffusion, Integrator,
-                                          EffectivePressure, ViscousStage, Transport>)
+                                          EffectivePressure, ViscousStage, Transport,
+                                          Decomposition>)
       std::get<G&>(policies()) = given;
     else
       static_assert(detail::always_false<G>,
@@ -300,11 +326,11 @@ class Solver {
   /// Every policy object, and f called on each.
   auto policies() {
     return std::tie(materials_, turbulence_, boundary_, diffusion_, integrator_, effective_,
-                    viscous_stage_, transport_);
+                    viscous_stage_, transport_, decomposition_);
   }
   auto policies() const {
     return std::tie(materials_, turbulence_, boundary_, diffusion_, integrator_, effective_,
-                    viscous_stage_, transport_);
+                    viscous_stage_, transport_, decomposition_);
   }
   template <class F>
   void for_each_policy(F&& f) const {
@@ -313,6 +339,11 @@ class Solver {
 
   /// The prepare pass: each particle's pressure (and what the materials' pair terms cache),
   /// then the effective pressure.
+  [[nodiscard]] std::size_t count_fluid() const {
+    const auto& kind = particles_.template get<field::ParticleKind>();
+    return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), field::Kind::fluid));
+  }
+
   void prepare() {
     const auto n = static_cast<std::int64_t>(particles_.size());
     parallel::for_each(
@@ -333,6 +364,7 @@ class Solver {
   [[no_unique_address]] EffectivePressure effective_{};
   [[no_unique_address]] ViscousStage viscous_stage_{};
   [[no_unique_address]] Transport transport_{};
+  [[no_unique_address]] Decomposition decomposition_{};
   [[no_unique_address]] typename ViscousStage::template Workspace<Dim, Scalar> viscous_workspace_{};
   neighbour::Neighbours<Dim, Scalar, neighbour_list> neighbours_;
   Particles particles_;

@@ -11,6 +11,8 @@
 #include <silt/core/particle_set.hpp>
 #include <silt/core/policy.hpp>
 #include <silt/core/precision.hpp>
+#include <silt/decomposition/concept.hpp>
+#include <silt/decomposition/single_process.hpp>
 #include <silt/diffusion/concept.hpp>
 #include <silt/diffusion/none.hpp>
 #include <silt/effective_pressure/concept.hpp>
@@ -55,8 +57,8 @@ template <class F>
 inline constexpr bool known_family_v =
     contains_v<F, family::precision, family::kernel, family::equation_of_state, family::viscosity,
                family::turbulence, family::boundary, family::density_diffusion, family::integrator,
-               family::phases, family::effective_pressure, family::viscous_stage,
-               family::transport>;
+               family::phases, family::effective_pressure, family::viscous_stage, family::transport,
+               family::decomposition>;
 
 template <class F, class... Ps>
 inline constexpr int count_family_v = (0 + ... + (std::is_same_v<family_of_t<Ps>, F> ? 1 : 0));
@@ -125,6 +127,7 @@ struct Composition {
       pick_t<family::effective_pressure, silt::effective_pressure::Total, Ps...>;
   using viscous_stage = pick_t<family::viscous_stage, silt::viscous_stage::Explicit, Ps...>;
   using transport = pick_t<family::transport, silt::transport::None, Ps...>;
+  using decomposition = pick_t<family::decomposition, silt::decomposition::SingleProcess, Ps...>;
   static constexpr bool multiphase = materials::count > 1;
 
   static_assert(!multiphase || (count_family_v<family::equation_of_state, Ps...> == 0 &&
@@ -194,6 +197,15 @@ struct Composition {
   static_assert(PhasePolicy<materials, Dim, scalar_type, particles>,
                 "silt::Solver: the phase policy does not satisfy silt::PhasePolicy "
                 "(see silt/phase/concept.hpp)");
+  static_assert(DecompositionPolicy<decomposition, particles>,
+                "silt::Solver: the decomposition policy does not satisfy "
+                "silt::DecompositionPolicy (see silt/decomposition/concept.hpp)");
+  // What a halo exchange before each pass cannot give yet: the Terzaghi column and the
+  // implicit solve reach beyond a rank's neighbours.
+  static_assert(!decomposition::distributed ||
+                    (!effective_pressure::enabled && !viscous_stage::implicit),
+                "silt::Solver: a distributed decomposition does not yet support an "
+                "effective-pressure model or an implicit viscous stage");
 };
 
 }  // namespace silt::detail

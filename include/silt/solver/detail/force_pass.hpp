@@ -114,12 +114,14 @@ typename System::scalar_type force_pass(System& system) {
   Scalar min_dt_force = std::numeric_limits<Scalar>::max();
   Scalar min_dt_acoustic = std::numeric_limits<Scalar>::max();
   // Fluid particle i's pair sums in a[i] made its acceleration (gravity added), and min_dt (a
-  // thread's copy of min_dt_force) lowered to its force bound.
+  // thread's copy of min_dt_force) lowered to its force bound (not by a halo copy's, whose sums
+  // lack the neighbours beyond the halo).
   const auto add_gravity = [&](Index i, const PairConstants<System::dimension, Scalar>& k,
                                Scalar& min_dt) {
     a[i] += k.gravity;
     const Scalar acc_norm = a[i].norm();
-    if (acc_norm > 0) min_dt = std::min(min_dt, time_step::force_bound(h, acc_norm));
+    if (acc_norm > 0 && system.owns(i))
+      min_dt = std::min(min_dt, time_step::force_bound(h, acc_norm));
   };
   if constexpr (System::symmetric_force_pass) {
     parallel::for_each(n, [&](std::int64_t i) {

@@ -11,15 +11,18 @@
 namespace silt::detail {
 
 /// After the force pass: each policy's rates(system), where it has one (a policy that keeps a
-/// workspace, such as a linear solver's, may write to it there); returns dt lowered to
-/// each policy's time_step_bound(system), where it has one.
+/// workspace, such as a linear solver's, may write to it there), each after the halo's update;
+/// returns dt lowered to each policy's time_step_bound(system), where it has one.
 template <class System, class Policies, class Scalar>
 Scalar policy_rates(System& system, const Policies& policies, Scalar dt) {
   std::apply(
       [&](auto&... policy) {
         (
             [&] {
-              if constexpr (requires { policy.rates(system); }) policy.rates(system);
+              if constexpr (requires { policy.rates(system); }) {
+                system.update_halo();
+                policy.rates(system);
+              }
             }(),
             ...);
         (

@@ -1,0 +1,37 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// One process holds every particle (the default decomposition): no halo, no communication.
+#pragma once
+
+#include <silt/core/family.hpp>
+#include <silt/core/types.hpp>
+
+namespace silt::decomposition {
+
+/// Every particle on this process: each step only sorts the particles into cells.
+struct SingleProcess {
+  using family = silt::family::decomposition;
+  static constexpr bool distributed = false;
+  void validate() const {}
+  template <class Particles, class Neighbours>
+  void adopt(Particles& /*particles*/, Neighbours& /*neighbours*/) {}
+  template <class Particles, class Neighbours>
+  void distribute(Particles& particles, Neighbours& neighbours) {
+    neighbours.sort_particles(particles);
+  }
+  template <class Particles>
+  void update_halo(Particles& /*particles*/) {}
+  template <class Particles>
+  void drop_halo(Particles& /*particles*/) {}
+  [[nodiscard]] static constexpr bool owns(Index /*i*/) { return true; }
+  template <class T>
+  [[nodiscard]] static constexpr T min(T value) {
+    return value;
+  }
+  template <class F>
+  void agree(F&& check) {
+    check();
+  }
+};
+
+}  // namespace silt::decomposition

@@ -1,0 +1,359 @@
+// SPDX-License-Identifier: MIT
+/// @file
+/// The particles shared among MPI processes: one box of cells each, with a halo of the
+/// neighbours' particles (domain decomposition with ghost particles, as in GPUSPH and
+/// DualSPHysics' multi-node versions; Dominguez et al. 2013, Comput. Phys. Commun. 184, 1848).
+#pragma once
+
+#include <mpi.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <silt/core/family.hpp>
+#include <silt/core/fields.hpp>
+#include <silt/core/simulation_error.hpp>
+#include <silt/core/types.hpp>
+#include <silt/distributed/bisection.hpp>
+#include <silt/distributed/communicator.hpp>
+#include <silt/distributed/records.hpp>
+#include <span>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace silt::distributed {
+
+/// A decomposition policy (decomposition/concept.hpp): `Solver<2, ..., distributed::Mpi>`.
+/// Each process of the communicator owns the particles in one box of whole cells of the
+/// solver's neighbour grid, from recursive coordinate bisection on particle counts (bisect);
+/// every `rebalance_interval` steps the boxes are bisected again if the most loaded process
+/// holds more than max_imbalance times the mean. At every step's start the particles that left a
+/// box go to its new owner and each process gathers, as its halo, the particles of the cells next
+/// to its box (cells are a support radius wide, so these are all its particles' neighbours); before
+/// each pass over the neighbours the halo's copies of every field are refreshed from their owners;
+/// after the step the halo is dropped. Each cell's particles are sorted by id, so every particle's
+/// sums run in the same order on any number of processes: the state does not depend on it, to the
+/// bit. The time step is the least over the processes; the health guard runs on each and its error,
+/// the lowest rank's, is thrown on all.
+///
+/// The scene is loaded whole on every process and each keeps its box (memory: the whole scene
+/// once per process at start); every process holds the whole cell grid. MPI calls come from
+/// the thread that runs the solver (Session: MPI_THREAD_FUNNELED).
+class Mpi {
+ public:
+  using family = silt::family::decomposition;
+  static constexpr bool distributed = true;
+
+  /// `max_imbalance` >= 1: the most particles a process may hold, as a multiple of the mean,
+  /// before the boxes are bisected again; `rebalance_interval` >= 1: steps between the checks.
+  explicit Mpi(MPI_Comm communicator = MPI_COMM_WORLD, double max_imbalance = 1.1,
+               int rebalance_interval = 20)
+      : comm_(communicator),
+        max_imbalance_(max_imbalance),
+        rebalance_interval_(rebalance_interval) {}
+
+  void validate() const {
+    std::ostringstream message;
+    if (!(max_imbalance_ >= 1))
+      message << "silt::distributed::Mpi: max_imbalance = " << max_imbalance_ << " must be >= 1";
+    else if (rebalance_interval_ < 1)
+      message << "silt::distributed::Mpi: rebalance_interval = " << rebalance_interval_
+              << " must be >= 1";
+    else
+      return;
+    throw std::invalid_argument(message.str());
+  }
+
+  [[nodiscard]] MPI_Comm communicator() const { return comm_; }
+  [[nodiscard]] int rank() const { return rank_of(comm_); }
+  [[nodiscard]] int size() const { return size_of(comm_); }
+  /// Process r's box of cells, [lower, upper) along each axis (the first Dim entries).
+  [[nodiscard]] const CellBox<3>& box(int r) const { return boxes_[static_cast<std::size_t>(r)]; }
+  /// The halo's particles in the last step (this process's copies of the others').
+  [[nodiscard]] std::size_t halo_size() const { return halo_size_; }
+  /// Bisections after the first.
+  [[nodiscard]] std::size_t rebalances() const { return rebalances_; }
+
+  /// `value` summed over the processes.
+  template <class T>
+  [[nodiscard]] T sum(T value) const {
+    return all_reduce(comm_, value, MPI_SUM);
+  }
+  template <class T>
+  [[nodiscard]] T min(T value) const {
+    return all_reduce(comm_, value, MPI_MIN);
+  }
+  template <class T>
+  [[nodiscard]] T max(T value) const {
+    return all_reduce(comm_, value, MPI_MAX);
+  }
+
+  template <class Particles, class Neighbours>
+  void adopt(Particles& particles, Neighbours& neighbours) {
+    constexpr int Dim = Neighbours::VecT::RowsAtCompileTime;
+    const auto& cells = cells_of<Dim>(particles, neighbours);
+    set_boxes(  // the whole scene is on every process: its counts are local
+        bisect<Dim>(whole_grid<Dim>(neighbours), size(), [&](const CellBox<Dim>& b, int axis) {
+          return plane_counts<Dim>(cells, b, axis);
+        }));
+    const CellBox<Dim> mine = box_of<Dim>(rank());
+    std::vector<unsigned char> keep(particles.size());
+    for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = mine.contains(cells[i]) ? 1 : 0;
+    particles.keep_only(keep);
+    neighbours.sort_particles(particles, true);
+  }
+
+  template <class Particles, class Neighbours>
+  void distribute(Particles& particles, Neighbours& neighbours) {
+    constexpr int Dim = Neighbours::VecT::RowsAtCompileTime;
+    drop_halo(particles);
+    if (size() > 1) {
+      rebalance<Dim>(particles, neighbours);
+      migrate<Dim>(particles, neighbours);
+      gather_halo<Dim>(particles, neighbours);
+    } else {
+      neighbours.sort_particles(particles, true);
+    }
+  }
+
+  template <class Particles>
+  void update_halo(Particles& particles) {
+    // Outside a step (no halo: evaluate_rates called alone) there is nothing to refresh.
+    if (fresh_ || !halo_built_) {
+      fresh_ = false;
+      return;
+    }
+    send_.clear();
+    for (const auto& list : send_lists_) pack(particles, std::span<const Index>(list), send_);
+    const std::vector<std::byte> received = exchange(comm_, send_, send_bytes_, recv_bytes_);
+    unpack_by_rank(particles, received, recv_bytes_, std::span<const Index>(ghost_slots_));
+  }
+
+  template <class Particles>
+  void drop_halo(Particles& particles) {
+    fresh_ = false;
+    if (!halo_built_) return;
+    halo_built_ = false;
+    std::vector<unsigned char> keep(ghost_.size());
+    for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = ghost_[i] ? 0 : 1;
+    particles.keep_only(keep);
+    ghost_.clear();
+    ghost_slots_.clear();
+    send_lists_.clear();
+  }
+
+  [[nodiscard]] bool owns(Index i) const { return ghost_.empty() || ghost_[i] == 0; }
+
+  template <class F>
+  void agree(F&& check) {
+    std::string message;
+    int first = size();
+    try {
+      check();
+    } catch (const SimulationError& error) {
+      message = error.what();
+      first = rank();
+    }
+    first = all_reduce(comm_, first, MPI_MIN);
+    if (first == size()) return;
+    message = broadcast(comm_, message, first);
+    if (size() > 1) message += " (on rank " + std::to_string(first) + ")";
+    throw SimulationError(message);
+  }
+
+ private:
+  template <int Dim>
+  [[nodiscard]] CellBox<Dim> box_of(int r) const {
+    CellBox<Dim> b;
+    for (int d = 0; d < Dim; ++d) {
+      b.lower[d] = boxes_[static_cast<std::size_t>(r)].lower[d];
+      b.upper[d] = boxes_[static_cast<std::size_t>(r)].upper[d];
+    }
+    return b;
+  }
+  template <int Dim>
+  void set_boxes(const std::vector<CellBox<Dim>>& boxes) {
+    boxes_.assign(boxes.size(), CellBox<3>{});
+    for (std::size_t r = 0; r < boxes.size(); ++r)
+      for (int d = 0; d < Dim; ++d) {
+        boxes_[r].lower[d] = boxes[r].lower[d];
+        boxes_[r].upper[d] = boxes[r].upper[d];
+      }
+  }
+  template <int Dim, class Neighbours>
+  [[nodiscard]] static CellBox<Dim> whole_grid(const Neighbours& neighbours) {
+    CellBox<Dim> grid;
+    for (int d = 0; d < Dim; ++d) grid.upper[d] = neighbours.cells().cell_count(d);
+    return grid;
+  }
+  /// Each particle's cell, in a buffer kept for the next call.
+  template <int Dim, class Particles, class Neighbours>
+  const std::vector<std::array<Index, Dim>>& cells_of(const Particles& particles,
+                                                      const Neighbours& neighbours) {
+    auto& cells = cell_buffer<Dim>();
+    const auto& x = particles.template get<field::Position>();
+    cells.resize(x.size());
+    for (std::size_t i = 0; i < x.size(); ++i) cells[i] = neighbours.cells().cell_of(x[i]);
+    return cells;
+  }
+  template <int Dim>
+  std::vector<std::array<Index, Dim>>& cell_buffer() {
+    if constexpr (Dim == 2)
+      return cells_2_;
+    else
+      return cells_3_;
+  }
+
+  /// The boxes bisected again on the processes' particles when one holds too many.
+  template <int Dim, class Particles, class Neighbours>
+  void rebalance(Particles& particles, const Neighbours& neighbours) {
+    if (++steps_since_check_ < rebalance_interval_) return;
+    steps_since_check_ = 0;
+    const auto local = static_cast<double>(particles.size());
+    if (!(max(local) > max_imbalance_ * sum(local) / size())) return;
+    const auto& cells = cells_of<Dim>(particles, neighbours);
+    set_boxes(
+        bisect<Dim>(whole_grid<Dim>(neighbours), size(), [&](const CellBox<Dim>& b, int axis) {
+          std::vector<double> planes = plane_counts<Dim>(cells, b, axis);
+          all_reduce_in_place(comm_, planes, MPI_SUM);
+          return planes;
+        }));
+    ++rebalances_;
+  }
+
+  /// Every particle outside this process's box sent to the process whose box holds it.
+  template <int Dim, class Particles, class Neighbours>
+  void migrate(Particles& particles, const Neighbours& neighbours) {
+    const auto& cells = cells_of<Dim>(particles, neighbours);
+    const CellBox<Dim> mine = box_of<Dim>(rank());
+    std::vector<std::vector<Index>> leaving(static_cast<std::size_t>(size()));
+    std::vector<unsigned char> keep(particles.size(), 1);
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      if (mine.contains(cells[i])) continue;
+      for (int r = 0; r < size(); ++r)
+        if (box_of<Dim>(r).contains(cells[i])) {
+          leaving[static_cast<std::size_t>(r)].push_back(static_cast<Index>(i));
+          break;
+        }
+      keep[i] = 0;
+    }
+    send_.clear();
+    std::vector<int> send_bytes(leaving.size());
+    for (std::size_t r = 0; r < leaving.size(); ++r) {
+      pack(particles, std::span<const Index>(leaving[r]), send_);
+      send_bytes[r] = byte_count<Particles>(leaving[r].size());
+    }
+    std::vector<int> recv_bytes;
+    const std::vector<std::byte> received = exchange(comm_, send_, send_bytes, recv_bytes);
+    particles.keep_only(keep);
+    append(particles, received, recv_bytes);
+  }
+
+  /// The halo: the particles of the cells next to other processes' boxes sent to them, theirs
+  /// appended here; then every particle sorted into cells, by id within each.
+  template <int Dim, class Particles, class Neighbours>
+  void gather_halo(Particles& particles, Neighbours& neighbours) {
+    const auto& cells = cells_of<Dim>(particles, neighbours);
+    const CellBox<Dim> mine = box_of<Dim>(rank());
+    std::array<Index, Dim> counts{};
+    std::array<bool, Dim> periodic{};
+    for (int d = 0; d < Dim; ++d) {
+      counts[d] = neighbours.cells().cell_count(d);
+      periodic[d] = neighbours.cells().config().periodic[d];
+    }
+    send_lists_.assign(static_cast<std::size_t>(size()), {});
+    for (std::size_t i = 0; i < cells.size(); ++i) {
+      bool inner = true;  // its neighbour cells all in this box: no other process needs it
+      for (int d = 0; d < Dim; ++d)
+        inner = inner && cells[i][d] > mine.lower[d] && cells[i][d] + 1 < mine.upper[d];
+      if (inner) continue;
+      for (int r = 0; r < size(); ++r)
+        if (r != rank() && box_of<Dim>(r).touches(cells[i], counts, periodic))
+          send_lists_[static_cast<std::size_t>(r)].push_back(static_cast<Index>(i));
+    }
+    send_.clear();
+    send_bytes_.assign(send_lists_.size(), 0);
+    for (std::size_t r = 0; r < send_lists_.size(); ++r) {
+      pack(particles, std::span<const Index>(send_lists_[r]), send_);
+      send_bytes_[r] = byte_count<Particles>(send_lists_[r].size());
+    }
+    recv_bytes_.clear();
+    const std::vector<std::byte> received = exchange(comm_, send_, send_bytes_, recv_bytes_);
+    const auto owned = static_cast<Index>(particles.size());
+    append(particles, received, recv_bytes_);
+    neighbours.sort_particles(particles, true);
+    // Where the sort put each particle: the send lists, the halo's slots and ghost_ follow.
+    const std::vector<Index>& order = neighbours.order();
+    std::vector<Index> slot_of(order.size());
+    ghost_.assign(order.size(), 0);
+    for (std::size_t k = 0; k < order.size(); ++k) {
+      slot_of[order[k]] = static_cast<Index>(k);
+      ghost_[k] = order[k] >= owned ? 1 : 0;
+    }
+    for (auto& list : send_lists_)
+      for (Index& i : list) i = slot_of[i];
+    ghost_slots_.resize(order.size() - owned);
+    halo_size_ = ghost_slots_.size();
+    halo_built_ = true;
+    for (std::size_t g = 0; g < ghost_slots_.size(); ++g) ghost_slots_[g] = slot_of[owned + g];
+    fresh_ = true;
+  }
+
+  template <class Particles>
+  [[nodiscard]] static int byte_count(std::size_t particles) {
+    return static_cast<int>(particles * Particles::bytes_per_particle());
+  }
+
+  /// Particles from each rank, of an exchange that brought `bytes[r]` bytes from rank r.
+  template <class Particles>
+  [[nodiscard]] static std::vector<std::size_t> per_rank(const std::vector<int>& bytes) {
+    std::vector<std::size_t> counts(bytes.size());
+    for (std::size_t r = 0; r < counts.size(); ++r)
+      counts[r] = static_cast<std::size_t>(bytes[r]) / Particles::bytes_per_particle();
+    return counts;
+  }
+  /// Writes the particles `bytes` holds, packed rank after rank (`recv_bytes` from each), into
+  /// slots[0], slots[1], ... .
+  template <class Particles>
+  static void unpack_by_rank(Particles& particles, const std::vector<std::byte>& bytes,
+                             const std::vector<int>& recv_bytes, std::span<const Index> slots) {
+    constexpr std::size_t record = Particles::bytes_per_particle();
+    std::size_t at = 0;
+    for (const std::size_t count : per_rank<Particles>(recv_bytes)) {
+      unpack(particles, std::span<const std::byte>(bytes).subspan(at * record, count * record),
+             slots.subspan(at, count));
+      at += count;
+    }
+  }
+  /// The particles of an exchange appended to `particles`.
+  template <class Particles>
+  static void append(Particles& particles, const std::vector<std::byte>& bytes,
+                     const std::vector<int>& recv_bytes) {
+    const std::size_t first = particles.size();
+    std::vector<Index> slots(bytes.size() / Particles::bytes_per_particle());
+    for (std::size_t k = 0; k < slots.size(); ++k) slots[k] = static_cast<Index>(first + k);
+    particles.resize(first + slots.size());
+    unpack_by_rank(particles, bytes, recv_bytes, std::span<const Index>(slots));
+  }
+
+  MPI_Comm comm_;
+  double max_imbalance_;
+  int rebalance_interval_;
+  int steps_since_check_ = 0;
+  std::vector<CellBox<3>> boxes_;
+  std::vector<std::vector<Index>> send_lists_;  ///< per rank: own particles in its halo
+  std::vector<int> send_bytes_;                 ///< per rank: bytes of a halo update
+  std::vector<int> recv_bytes_;                 ///< per rank: bytes of its update of the halo
+  std::vector<Index> ghost_slots_;              ///< the halo's slots, rank after rank
+  std::vector<unsigned char> ghost_;            ///< per particle during a step: a halo copy
+  std::vector<std::byte> send_;
+  std::vector<std::array<Index, 2>> cells_2_;
+  std::vector<std::array<Index, 3>> cells_3_;
+  bool halo_built_ = false;  ///< during a step of several processes
+  bool fresh_ = false;       ///< the halo was gathered and nothing has moved since
+  std::size_t rebalances_ = 0;
+  std::size_t halo_size_ = 0;
+};
+
+}  // namespace silt::distributed
