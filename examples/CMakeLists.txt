@@ -9,6 +9,11 @@ foreach(dir IN LISTS silt_example_dirs)
     silt_project_options(${name})
   endif()
 endforeach()
+# With SILT_WITH_MPI, dam_break_3d runs on distributed::Mpi (mpirun -np N dam_break_3d ...).
+if(SILT_WITH_MPI)
+  target_link_libraries(dam_break_3d PRIVATE silt::distributed)
+  target_compile_definitions(dam_break_3d PRIVATE SILT_WITH_MPI=1)
+endif()
 
 # Command-line behaviour of the examples (run with the tests).
 if(SILT_BUILD_TESTS)
@@ -140,6 +145,33 @@ if(SILT_BUILD_TESTS)
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dam_break_3d> -DMODE=bad_flag
         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_dam_break_3d "-DARGS=${bad}" -P ${check})
   endforeach()
+  # dam_break_3d under mpirun (SILT_WITH_MPI): outputs of 2 processes (.pvtu frames); the same
+  # state on 1 and 2 processes; a restart on 3 processes from a checkpoint of 2.
+  if(SILT_WITH_MPI)
+    set(mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
+    set(mpirun ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
+    add_test(NAME example.dam_break_3d.mpirun_smoke
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dam_break_3d> -DMODE=smoke
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpirun_smoke_dam_break_3d
+        "-DLAUNCH=${mpirun};2;--oversubscribe"
+        "-DARGS=--dx;0.04;--t-end;0.01;--frames-every;0.005;--threads;1"
+        "-DKEYS=${silt_summary_keys};processes;state_hash"
+        "-DFILES=gauges.csv;frames.pvd;frames/frame_000000.pvtu;frames/frame_000000_1.vtu" -P ${check})
+    add_test(NAME example.dam_break_3d.mpirun_same_state_on_1_and_2_processes
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dam_break_3d> -DMODE=same_state
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpirun_same_dam_break_3d
+        "-DLAUNCH=${mpirun};2;--oversubscribe" "-DLAUNCH_B=${mpirun};1"
+        "-DARGS=--dx;0.04;--t-end;0.03;--frames-every;0;--threads;1" -P ${check})
+    add_test(NAME example.dam_break_3d.mpirun_restart_on_3_processes_from_2
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dam_break_3d> -DMODE=restart
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpirun_restart_dam_break_3d -DCHECKPOINT_EVERY=0.01
+        "-DLAUNCH=${mpirun};2;--oversubscribe" "-DRESUME_LAUNCH=${mpirun};3;--oversubscribe"
+        "-DARGS=--dx;0.04;--t-end;0.03;--frames-every;0;--threads;1" -P ${check})
+    set_tests_properties(example.dam_break_3d.mpirun_smoke
+      example.dam_break_3d.mpirun_same_state_on_1_and_2_processes
+      example.dam_break_3d.mpirun_restart_on_3_processes_from_2
+      PROPERTIES ENVIRONMENT "${mpi_env}" PROCESSORS 2 LABELS distributed)
+  endif()
   # granular_collapse: outputs at a coarse resolution, and command-line rejections.
   add_test(NAME example.granular_collapse.smoke
     COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:granular_collapse> -DMODE=smoke

@@ -91,13 +91,18 @@ struct MarinDamBreak {
   /// sampled every dx / 4 from the tank's top down), m. The floor's particles count with the
   /// water's, so that a layer one spacing deep reads its depth: without them the kernel sum
   /// stays below 1/2 in a single row of particles, and the surge's thin tip reads 0.
-  [[nodiscard]] double gauge_height(const Solver& solver, int k) const {
+  /// With a distributed solver the kernel sums are added over the processes.
+  template <class S>
+  [[nodiscard]] double gauge_height(const S& solver, int k) const {
     const auto& p = solver.particles();
     const auto every = [](std::size_t) { return true; };
-    return analysis::water_height(p.get<field::Position>(), p.get<field::Mass>(),
-                                  p.get<field::Density>(), every, solver.kernel(),
-                                  Vec<3, double>(gauge_x[static_cast<std::size_t>(k)], 0, 0),
-                                  lengths().tank_height, 0.25 * dx);
+    const double top = lengths().tank_height, dz = 0.25 * dx;
+    std::vector<double> sums = analysis::water_column_sums(
+        p.template get<field::Position>(), p.template get<field::Mass>(),
+        p.template get<field::Density>(), every, solver.kernel(),
+        Vec<3, double>(gauge_x[static_cast<std::size_t>(k)], 0, 0), top, dz);
+    solver.decomposition().sum_each(sums);
+    return analysis::water_height_from(sums, top, dz);
   }
 };
 

@@ -3,6 +3,8 @@
 // ParaView frames, gauges.csv (t, H1_m ... H4_m, every 0.01 s) and summary.json under --out; with
 // the measured heights (SILT_DATA_DIR/kleefsman2005) the summary holds each gauge's error.
 // summary.json also gives when each gauge first read more than 2 cm (arrival_H1_s ...).
+// Built with SILT_WITH_MPI it runs under `mpirun -np N dam_break_3d ...` (distributed::Mpi):
+// frames as .pvtu over the processes' pieces, checkpoints in pieces, one summary.
 #include <array>
 #include <cmath>
 #include <iostream>
@@ -15,7 +17,17 @@
 #include "../common/water_options.hpp"
 #include "dam_break_3d.hpp"
 
+#ifdef SILT_WITH_MPI
+#include <silt/distributed/mpi.hpp>
+using Solver = silt::Solver<3, silt::diffusion::DeltaSph, silt::distributed::Mpi>;
+#else
+using Solver = silt::examples::MarinDamBreak::Solver;
+#endif
+
 int main(int argc, char** argv) {
+#ifdef SILT_WITH_MPI
+  silt::distributed::Session session(argc, argv);
+#endif
   return silt::app::guarded_main("dam_break_3d", [&] {
     silt::examples::MarinDamBreak setup;
     silt::app::RunOptions defaults;
@@ -37,12 +49,13 @@ int main(int argc, char** argv) {
     setup.dx = options.dx;
     setup.validate();  // before any output folder exists
     silt::app::set_thread_count(options.threads);
+    auto solver = setup.make_solver<Solver>();
+    const bool first_process = solver.decomposition().rank() == 0;
+    if (!first_process) options.quiet = true;  // one process reports
     const auto data = silt::examples::MarinData::load(SILT_DATA_DIR);
     if (!data && !options.quiet)
       std::cerr << "dam_break_3d: warning: no data under " << SILT_DATA_DIR
                 << "/kleefsman2005: the summary has no gauge errors\n";
-
-    auto solver = setup.make_solver();
     std::ostringstream csv;
     csv << "t,H1_m,H2_m,H3_m,H4_m\n";
     csv.precision(6);
@@ -68,7 +81,7 @@ int main(int argc, char** argv) {
       if (compare) ++compared;
     });
 
-    silt::io::write_file_atomically(options.out / "gauges.csv", csv.str());
+    if (first_process) silt::io::write_file_atomically(options.out / "gauges.csv", csv.str());
     auto json = silt::app::summary("dam_break_3d", solver, options, report);
     const auto l = setup.lengths();
     json.set("tank_length_m", l.tank_length)
@@ -81,7 +94,7 @@ int main(int argc, char** argv) {
         json.set("mean_abs_error_H" + std::to_string(k + 1) + "_m",
                  abs_error[static_cast<std::size_t>(k)] / static_cast<double>(compared));
     }
-    silt::app::write_summary(options, json);
+    if (first_process) silt::app::write_summary(options, json);
     silt::app::print_outputs(options, report, {"gauges.csv"});
     return 0;
   });

@@ -2,14 +2,44 @@
 # Runs an example program and checks its exit code and outputs (cmake -P script).
 #   -DEXE=<program> -DOUT=<folder> -DMODE=smoke|bad_flag|restart -DARGS=<;-list of arguments>
 #   smoke: runs ARGS without --quiet; stdout must be the banner ("<program>: <n> particles
-#   (<m> fluid), dx = ..., output in OUT...") first and "<program>: wrote summary.json ... in
-#   OUT..." last.
+#   (<m> fluid), [<p> processes, ]dx = ..., output in OUT...") first and "<program>: wrote
+#   summary.json ... in OUT..." last.
 #   bad_flag: exit code 2, one line on stderr (matching the regex EXPECT if given), no OUT.
 #   restart: runs ARGS with --checkpoint-every, resumes from the first checkpoint in a second
 #   folder, and requires both summaries to carry the same state_hash and steps (the total),
 #   the resumed one fewer steps_this_run; both are --quiet: nothing on stdout.
+#   same_state: runs ARGS as LAUNCH and as LAUNCH_B say (--quiet) and requires the same
+#   state_hash and steps: a distributed run on two process counts.
 #   -DKEYS=<;-list of summary.json keys that must be present> -DFILES=<;-list of files under OUT>
+#   -DLAUNCH=<;-list> runs the program under it (e.g. mpirun;-np;2); -DRESUME_LAUNCH the
+#   resumed run of restart (default LAUNCH).
 file(REMOVE_RECURSE "${OUT}")
+if(NOT DEFINED RESUME_LAUNCH)
+  set(RESUME_LAUNCH ${LAUNCH})
+endif()
+if(MODE STREQUAL "same_state")
+  foreach(run IN ITEMS a b)
+    if(run STREQUAL "a")
+      set(launch ${LAUNCH})
+    else()
+      set(launch ${LAUNCH_B})
+    endif()
+    execute_process(COMMAND ${launch} "${EXE}" ${ARGS} --out "${OUT}/${run}" --quiet
+                    RESULT_VARIABLE code ERROR_VARIABLE err)
+    if(NOT code EQUAL 0)
+      message(FATAL_ERROR "run '${launch}' failed with ${code}: ${err}")
+    endif()
+    file(READ "${OUT}/${run}/summary.json" summary)
+    string(JSON hash_${run} GET "${summary}" state_hash)
+    string(JSON steps_${run} GET "${summary}" steps)
+  endforeach()
+  if(NOT hash_a STREQUAL hash_b OR NOT steps_a EQUAL steps_b)
+    message(FATAL_ERROR "'${LAUNCH}' ended in ${hash_a} after ${steps_a} steps, '${LAUNCH_B}' in "
+      "${hash_b} after ${steps_b}")
+  endif()
+  message(STATUS "'${LAUNCH}' and '${LAUNCH_B}': state_hash ${hash_a} after ${steps_a} steps")
+  return()
+endif()
 get_filename_component(program "${EXE}" NAME)
 if(MODE STREQUAL "bad_flag")
   execute_process(COMMAND "${EXE}" ${ARGS} --out "${OUT}" RESULT_VARIABLE code
@@ -32,7 +62,7 @@ if(MODE STREQUAL "bad_flag")
   return()
 endif()
 if(MODE STREQUAL "restart")
-  execute_process(COMMAND "${EXE}" ${ARGS} --checkpoint-every ${CHECKPOINT_EVERY} --out "${OUT}/full"
+  execute_process(COMMAND ${LAUNCH} "${EXE}" ${ARGS} --checkpoint-every ${CHECKPOINT_EVERY} --out "${OUT}/full"
                   --quiet RESULT_VARIABLE code OUTPUT_VARIABLE out_full ERROR_VARIABLE err)
   if(NOT code EQUAL 0)
     message(FATAL_ERROR "uninterrupted run failed with ${code}: ${err}")
@@ -44,7 +74,7 @@ if(MODE STREQUAL "restart")
     message(FATAL_ERROR "expected at least 2 checkpoints, found ${count}")
   endif()
   list(GET checkpoints 0 first)
-  execute_process(COMMAND "${EXE}" ${ARGS} --restart "${first}" --out "${OUT}/resumed" --quiet
+  execute_process(COMMAND ${RESUME_LAUNCH} "${EXE}" ${ARGS} --restart "${first}" --out "${OUT}/resumed" --quiet
                   RESULT_VARIABLE code OUTPUT_VARIABLE out_resumed ERROR_VARIABLE err)
   if(NOT code EQUAL 0)
     message(FATAL_ERROR "resumed run failed with ${code}: ${err}")
@@ -71,7 +101,7 @@ if(MODE STREQUAL "restart")
     "both runs, ${steps_this_run_resumed} of them in the resumed one")
   return()
 endif()
-execute_process(COMMAND "${EXE}" ${ARGS} --out "${OUT}" RESULT_VARIABLE code
+execute_process(COMMAND ${LAUNCH} "${EXE}" ${ARGS} --out "${OUT}" RESULT_VARIABLE code
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "${EXE} failed with ${code}: ${err}")
@@ -82,7 +112,7 @@ string(REPLACE "\n" ";" lines "${out}")
 list(GET lines 0 banner)
 list(GET lines -1 done)
 string(FIND "${banner}" ", output in ${OUT}" banner_out)
-if(NOT banner MATCHES "^${program}: [0-9]+ particles \\([0-9]+ fluid\\), dx = [0-9.e+-]+ m, [0-9]+ threads?, to t = [0-9.e+-]+ s, output in "
+if(NOT banner MATCHES "^${program}: [0-9]+ particles \\([0-9]+ fluid\\), ([0-9]+ processes, )?dx = [0-9.e+-]+ m, [0-9]+ threads?, to t = [0-9.e+-]+ s, output in "
    OR banner_out EQUAL -1)
   message(FATAL_ERROR "stdout does not start with the banner: ${out}")
 endif()

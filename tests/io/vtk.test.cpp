@@ -287,3 +287,29 @@ TEST_CASE("a series writes frames under frames/ and lists each in frames.pvd") {
   CHECK_THROWS_AS(series.write(std::nan(""), silt::io::VtuFrame(std::vector<Vec<2, double>>{})),
                   std::invalid_argument);
 }
+
+TEST_CASE("a series over pieces: each writes its .vtu, piece 0 the .pvtu and frames.pvd") {
+  const TempFolder folder("pieces");
+  silt::io::VtkSeries piece0(folder.path / "run", VtkEncoding::appended_raw, 0, 2);
+  silt::io::VtkSeries piece1(folder.path / "run", VtkEncoding::appended_raw, 1, 2);
+  const std::vector<Vec<2, double>> points0(3, Vec<2, double>(0.0, 1.0));
+  const std::vector<Vec<2, double>> points1(2, Vec<2, double>(1.0, 1.0));
+  silt::io::VtuFrame frame0(points0), frame1(points1);
+  frame0.add_scalar("k", std::vector<int>(3, 0));
+  frame1.add_scalar("k", std::vector<int>(2, 1));
+  piece1.write(0.5, frame1);
+  piece0.write(0.5, frame0);
+  const fs::path frames = folder.path / "run" / "frames";
+  CHECK(read_all(frames / "frame_000000_0.vtu") == frame0.xml());
+  CHECK(read_all(frames / "frame_000000_1.vtu") == frame1.xml());
+  const std::string pvtu = read_all(frames / "frame_000000.pvtu");
+  CHECK(pvtu.find("<VTKFile type=\"PUnstructuredGrid\"") != std::string::npos);
+  CHECK(pvtu.find("<PDataArray type=\"Int32\" Name=\"k\" NumberOfComponents=\"1\"/>") !=
+        std::string::npos);
+  CHECK(pvtu.find("<Piece Source=\"frame_000000_0.vtu\"/>") != std::string::npos);
+  CHECK(pvtu.find("<Piece Source=\"frame_000000_1.vtu\"/>") != std::string::npos);
+  const std::string pvd = read_all(folder.path / "run" / "frames.pvd");
+  CHECK(pvd.find("file=\"frames/frame_000000.pvtu\"") != std::string::npos);
+  CHECK_THROWS_AS(silt::io::VtkSeries(folder.path, VtkEncoding::appended_raw, 2, 2),
+                  std::invalid_argument);
+}

@@ -12,20 +12,15 @@
 
 namespace silt::analysis {
 
-/// The water height on the vertical line through `station` (its last coordinate is ignored):
-/// the highest z in [0, top] at which the kernel sum of the selected particles' volumes,
-/// C(z) = sum_j (m_j / rho_j) W(|x - x_j|), is 1/2, or 0 where C stays below 1/2. C is about 1
-/// inside the water and falls to 1/2 at its free surface, where half the kernel's support is
-/// empty; a single drop above the surface stays below 1/2 and is not counted. C is sampled on a
-/// grid of step dz counted down from `top` and interpolated linearly where it first reaches 1/2.
-/// Heights are on the last axis, from z = 0. `kernel` is the solver's (value(r) and
-/// support_radius()); dz > 0 and top >= 0.
+/// The kernel sum of the selected particles' volumes, C(z) = sum_j (m_j / rho_j) W(|x - x_j|),
+/// on the vertical line through `station` (its last coordinate is ignored) at z = top, top - dz,
+/// top - 2 dz, ... down to 0: the samples water_height reads. Sums of particles held apart
+/// (a distributed run's processes) add up to the sums of them all.
 template <VectorArray Positions, ScalarArray Masses, ScalarArray Densities, class Kernel,
           class Select>
-[[nodiscard]] double water_height(const Positions& x, const Masses& m, const Densities& rho,
-                                  Select select, const Kernel& kernel,
-                                  const std::ranges::range_value_t<Positions>& station, double top,
-                                  double dz) {
+[[nodiscard]] std::vector<double> water_column_sums(
+    const Positions& x, const Masses& m, const Densities& rho, Select select, const Kernel& kernel,
+    const std::ranges::range_value_t<Positions>& station, double top, double dz) {
   constexpr int dim = dimension_of<Positions>;
   require_positive("dz", dz);
   require_non_negative("top", top);
@@ -57,14 +52,40 @@ template <VectorArray Positions, ScalarArray Masses, ScalarArray Densities, clas
     }
     return sum;
   };
-  double above = kernel_sum(top);
-  if (above >= 0.5) return top;
-  for (double z = top - dz; z >= 0; z -= dz) {
-    const double sum = kernel_sum(z);
-    if (sum >= 0.5) return z + dz * (sum - 0.5) / (sum - above);  // C = 1/2, linearly
-    above = sum;
+  std::vector<double> sums{kernel_sum(top)};
+  for (double z = top - dz; z >= 0; z -= dz) sums.push_back(kernel_sum(z));
+  return sums;
+}
+
+/// The highest z of water_column_sums' samples `sums` (from `top` down by `dz`) at which C is
+/// 1/2, interpolated linearly where C first reaches 1/2; 0 where it stays below.
+[[nodiscard]] inline double water_height_from(const std::vector<double>& sums, double top,
+                                              double dz) {
+  if (sums.empty() || sums[0] >= 0.5) return top;
+  double above = sums[0];
+  double z = top - dz;
+  for (std::size_t k = 1; k < sums.size(); ++k, z -= dz) {
+    if (sums[k] >= 0.5) return z + dz * (sums[k] - 0.5) / (sums[k] - above);  // C = 1/2
+    above = sums[k];
   }
   return 0;
+}
+
+/// The water height on the vertical line through `station` (its last coordinate is ignored):
+/// the highest z in [0, top] at which the kernel sum of the selected particles' volumes,
+/// C(z) = sum_j (m_j / rho_j) W(|x - x_j|), is 1/2, or 0 where C stays below 1/2. C is about 1
+/// inside the water and falls to 1/2 at its free surface, where half the kernel's support is
+/// empty; a single drop above the surface stays below 1/2 and is not counted. C is sampled on a
+/// grid of step dz counted down from `top` and interpolated linearly where it first reaches 1/2.
+/// Heights are on the last axis, from z = 0. `kernel` is the solver's (value(r) and
+/// support_radius()); dz > 0 and top >= 0.
+template <VectorArray Positions, ScalarArray Masses, ScalarArray Densities, class Kernel,
+          class Select>
+[[nodiscard]] double water_height(const Positions& x, const Masses& m, const Densities& rho,
+                                  Select select, const Kernel& kernel,
+                                  const std::ranges::range_value_t<Positions>& station, double top,
+                                  double dz) {
+  return water_height_from(water_column_sums(x, m, rho, select, kernel, station, top, dz), top, dz);
 }
 
 }  // namespace silt::analysis

@@ -56,9 +56,17 @@ struct Cadence {
   return options.out / "checkpoints" / ("checkpoint_" + name + ".silt");
 }
 
+/// "<p> processes, " for a run on several processes, else nothing.
+template <class Solver>
+[[nodiscard]] std::string processes(const Solver& solver) {
+  const int size = solver.decomposition().size();
+  return size > 1 ? std::to_string(size) + " processes, " : std::string();
+}
+
 /// The banner run() prints on stdout: "<program>: <n> particles (<m> fluid), dx = <dx> m,
-/// <k> threads, to t = <t_end> s, output in <out>", after "resuming <file> at t = ..." for a
-/// restart.
+/// <k> threads, to t = <t_end> s, output in <out>" (with "<p> processes, " before dx for a
+/// distributed run), after "resuming <file> at t = ..." for a restart. Every process must
+/// call it: it sums the counts over them.
 template <class Solver>
 [[nodiscard]] std::string banner(const Solver& solver, const RunOptions& options) {
   std::string text = options.program.empty() ? "run" : options.program;
@@ -68,8 +76,9 @@ template <class Solver>
             " at t = " + silt::number_text(solver.time(), 6) + " s (step " +
             std::to_string(solver.steps()) + "), ";
   }
-  text += std::to_string(solver.size()) + " particles (" + std::to_string(solver.fluid_count()) +
-          " fluid), dx = " + silt::number_text(options.dx) + " m, " +
+  text += std::to_string(solver.decomposition().sum(solver.size())) + " particles (" +
+          std::to_string(solver.decomposition().sum(solver.fluid_count())) + " fluid), " +
+          processes(solver) + "dx = " + silt::number_text(options.dx) + " m, " +
           std::to_string(options.threads) + (options.threads == 1 ? " thread" : " threads") +
           ", to t = " + silt::number_text(options.t_end) + " s, output in " + options.out.string();
   return text;
@@ -85,17 +94,21 @@ template <class Solver>
 /// first measurement show its pressure, effective pressure, viscosity, strain and density
 /// rates rather than the zeros of fields no step has computed yet. That rewrites transient
 /// fields only (with boundary::Extrapolated also the walls' density, from the fluid, which the
-/// first step does again), so the run stays bit-identical: the same state_hash.
+/// first step does again), so the run stays bit-identical: the same state_hash. With a
+/// distributed solver there is no halo outside a step, so frame 0's rates near the boxes'
+/// faces miss the other processes' neighbours; every process must call run().
 template <class Solver, class AfterStep>
 RunReport run(Solver& solver, const RunOptions& options, AfterStep&& after_step) {
   if (!options.restart.empty()) io::read_checkpoint(solver, options.restart);
   solver.evaluate_rates();
+  const auto& group = solver.decomposition();
+  const std::string banner_text = banner(solver, options);  // on every process: it sums counts
   if (!options.quiet) {
-    std::printf("%s\n", banner(solver, options).c_str());
+    std::printf("%s\n", banner_text.c_str());
     std::fflush(stdout);
   }
   std::filesystem::create_directories(options.out);
-  io::VtkSeries frames(options.out, options.frame_encoding);
+  io::VtkSeries frames(options.out, options.frame_encoding, group.rank(), group.size());
   Cadence frame_cadence{options.frames_every, solver.time()};
   auto maybe_frame = [&] {
     if (frame_cadence.due(solver.time())) frames.write(solver.time(), io::particle_frame(solver));
@@ -109,7 +122,7 @@ RunReport run(Solver& solver, const RunOptions& options, AfterStep&& after_step)
     ++checkpoints;
   };
   const std::size_t first_step = solver.steps();
-  Progress progress(options.t_end, solver.size(), options.quiet);
+  Progress progress(options.t_end, group.sum(solver.size()), options.quiet);
   maybe_frame();
   after_step(solver);
   while (solver.time() < options.t_end) {
@@ -144,7 +157,8 @@ RunReport run(Solver& solver, const RunOptions& options, AfterStep&& after_step)
   report.state_hash = io::state_hash(solver);
   report.wall_seconds = progress.wall_seconds();
   report.particle_steps_per_second = static_cast<double>(report.steps_this_run) *
-                                     static_cast<double>(solver.size()) / report.wall_seconds;
+                                     static_cast<double>(group.sum(solver.size())) /
+                                     report.wall_seconds;
   return report;
 }
 
@@ -163,8 +177,9 @@ template <class Solver>
   io::JsonObject json;
   json.set("case", case_name)
       .set("silt_version", SILT_VERSION_STRING)
-      .set("particles", solver.size())
-      .set("fluid_particles", solver.fluid_count())
+      .set("particles", solver.decomposition().sum(solver.size()))
+      .set("fluid_particles", solver.decomposition().sum(solver.fluid_count()))
+      .set("processes", solver.decomposition().size())
       .set("steps", report.steps)
       .set("steps_this_run", report.steps_this_run)
       .set("dx", options.dx)
@@ -175,7 +190,7 @@ template <class Solver>
       .set("bytes_per_particle", solver.bytes_per_particle())
       .set("smoothing_ratio", solver.config().smoothing_ratio)
       .set("state_hash", hex(report.state_hash))
-      .set("removed_particles", solver.removed_count());
+      .set("removed_particles", solver.decomposition().sum(solver.removed_count()));
   if constexpr (Solver::implicit_viscosity) {
     const auto& solves = solver.viscous_solves();
     json.set("viscous_stage", "implicit")

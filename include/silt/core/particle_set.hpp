@@ -66,6 +66,13 @@ class ParticleSet<Dim, Scalar, detail::TypeList<Tags...>> {
     return dropped;
   }
 
+  /// Appends every particle of `other` after this set's.
+  void append(const ParticleSet& other) {
+    (append_column(std::get<FieldColumn<Dim, Scalar, Tags>>(columns_).values,
+                   std::get<FieldColumn<Dim, Scalar, Tags>>(other.columns_).values),
+     ...);
+  }
+
   /// Calls f(tag, array) for every field, in declaration order.
   template <class F>
   void for_each_field(F&& f) {
@@ -82,6 +89,10 @@ class ParticleSet<Dim, Scalar, detail::TypeList<Tags...>> {
   }
 
  private:
+  template <class T>
+  static void append_column(std::vector<T>& column, const std::vector<T>& more) {
+    column.insert(column.end(), more.begin(), more.end());
+  }
   template <class T>
   static void move_entry(std::vector<T>& column, std::size_t from, std::size_t to) {
     column[to] = column[from];

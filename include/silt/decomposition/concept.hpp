@@ -26,8 +26,12 @@ namespace silt {
 ///   template <class Particles> void update_halo(Particles&);
 ///   // After the step's last stage: the halo dropped, only owned particles left.
 ///   template <class Particles> void drop_halo(Particles&);
+///   // Once after restore_state, on whatever part of the particles this process read.
+///   template <class Particles, class Neighbours> void readopt(Particles&, Neighbours&);
 ///   bool owns(Index i) const;          // particle i is this process's, not a halo copy
-///   double min(double) const;          // the least over all processes
+///   int rank() const; int size() const;  // this process and the number of processes
+///   T min(T), max(T), sum(T) const;    // over all processes
+///   void sum_each(std::vector<T>&) const;  // element by element, over all processes
 ///   template <class F> void agree(F&& check);  // check() on every process; a SimulationError
 ///                                              // one of them throws, thrown on all
 /// };

@@ -5,6 +5,7 @@
 
 #include <silt/core/family.hpp>
 #include <silt/core/types.hpp>
+#include <vector>
 
 namespace silt::decomposition {
 
@@ -24,9 +25,27 @@ struct SingleProcess {
   template <class Particles>
   void drop_halo(Particles& /*particles*/) {}
   [[nodiscard]] static constexpr bool owns(Index /*i*/) { return true; }
+  // The process group: this one alone.
+  [[nodiscard]] static constexpr int rank() { return 0; }
+  [[nodiscard]] static constexpr int size() { return 1; }
   template <class T>
   [[nodiscard]] static constexpr T min(T value) {
     return value;
+  }
+  template <class T>
+  [[nodiscard]] static constexpr T max(T value) {
+    return value;
+  }
+  template <class T>
+  [[nodiscard]] static constexpr T sum(T value) {
+    return value;
+  }
+  template <class T>
+  static void sum_each(std::vector<T>& /*values*/) {}
+  /// After restore_state: nothing to hand out.
+  template <class Particles, class Neighbours>
+  void readopt(Particles& particles, Neighbours& neighbours) {
+    neighbours.sort_particles(particles);
   }
   template <class F>
   void agree(F&& check) {

@@ -7,6 +7,7 @@
 
 #include <mpi.h>
 
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <silt/core/family.hpp>
@@ -28,14 +29,14 @@ namespace silt::distributed {
 /// Each process of the communicator owns the particles in one box of whole cells of the
 /// solver's neighbour grid, from recursive coordinate bisection on particle counts (bisect);
 /// every `rebalance_interval` steps the boxes are bisected again if the most loaded process
-/// holds more than max_imbalance times the mean. At every step's start the particles that left a
-/// box go to its new owner and each process gathers, as its halo, the particles of the cells next
-/// to its box (cells are a support radius wide, so these are all its particles' neighbours); before
-/// each pass over the neighbours the halo's copies of every field are refreshed from their owners;
-/// after the step the halo is dropped. Each cell's particles are sorted by id, so every particle's
-/// sums run in the same order on any number of processes: the state does not depend on it, to the
-/// bit. The time step is the least over the processes; the health guard runs on each and its error,
-/// the lowest rank's, is thrown on all.
+/// carries more than max_imbalance times the mean load (its measured compute time; rebalance). At
+/// every step's start the particles that left a box go to its new owner and each process gathers,
+/// as its halo, the particles of the cells next to its box (cells are a support radius wide, so
+/// these are all its particles' neighbours); before each pass over the neighbours the halo's copies
+/// of every field are refreshed from their owners; after the step the halo is dropped. Each cell's
+/// particles are sorted by id, so every particle's sums run in the same order on any number of
+/// processes: the state does not depend on it, to the bit. The time step is the least over the
+/// processes; the health guard runs on each and its error, the lowest rank's, is thrown on all.
 ///
 /// The scene is loaded whole on every process and each keeps its box (memory: the whole scene
 /// once per process at start); every process holds the whole cell grid. MPI calls come from
@@ -45,7 +46,7 @@ class Mpi {
   using family = silt::family::decomposition;
   static constexpr bool distributed = true;
 
-  /// `max_imbalance` >= 1: the most particles a process may hold, as a multiple of the mean,
+  /// `max_imbalance` >= 1: the most load a process may carry, as a multiple of the mean,
   /// before the boxes are bisected again; `rebalance_interval` >= 1: steps between the checks.
   explicit Mpi(MPI_Comm communicator = MPI_COMM_WORLD, double max_imbalance = 1.1,
                int rebalance_interval = 20)
@@ -82,11 +83,16 @@ class Mpi {
   }
   template <class T>
   [[nodiscard]] T min(T value) const {
+    const Stopwatch wait(waiting_);  // the solver's step: time spent waiting for the others
     return all_reduce(comm_, value, MPI_MIN);
   }
   template <class T>
   [[nodiscard]] T max(T value) const {
     return all_reduce(comm_, value, MPI_MAX);
+  }
+  template <class T>
+  void sum_each(std::vector<T>& values) const {
+    all_reduce_in_place(comm_, values, MPI_SUM);
   }
 
   template <class Particles, class Neighbours>
@@ -104,6 +110,18 @@ class Mpi {
     neighbours.sort_particles(particles, true);
   }
 
+  /// After restore_state, each process holding any part of the particles (a checkpoint's
+  /// pieces): the boxes bisected on them, every particle sent to its box's process.
+  template <class Particles, class Neighbours>
+  void readopt(Particles& particles, Neighbours& neighbours) {
+    constexpr int Dim = Neighbours::VecT::RowsAtCompileTime;
+    drop_halo(particles);
+    steps_since_check_ = rebalance_interval_;
+    rebalance<Dim>(particles, neighbours, true);
+    migrate<Dim>(particles, neighbours);
+    neighbours.sort_particles(particles, true);
+  }
+
   template <class Particles, class Neighbours>
   void distribute(Particles& particles, Neighbours& neighbours) {
     constexpr int Dim = Neighbours::VecT::RowsAtCompileTime;
@@ -112,6 +130,8 @@ class Mpi {
       rebalance<Dim>(particles, neighbours);
       migrate<Dim>(particles, neighbours);
       gather_halo<Dim>(particles, neighbours);
+      step_start_ = Clock::now();
+      waiting_ = 0;
     } else {
       neighbours.sort_particles(particles, true);
     }
@@ -126,7 +146,11 @@ class Mpi {
     }
     send_.clear();
     for (const auto& list : send_lists_) pack(particles, std::span<const Index>(list), send_);
-    const std::vector<std::byte> received = exchange(comm_, send_, send_bytes_, recv_bytes_);
+    std::vector<std::byte> received;
+    {
+      const Stopwatch wait(waiting_);
+      received = exchange(comm_, send_, send_bytes_, recv_bytes_);
+    }
     unpack_by_rank(particles, received, recv_bytes_, std::span<const Index>(ghost_slots_));
   }
 
@@ -135,6 +159,7 @@ class Mpi {
     fresh_ = false;
     if (!halo_built_) return;
     halo_built_ = false;
+    busy_ += std::chrono::duration<double>(Clock::now() - step_start_).count() - waiting_;
     std::vector<unsigned char> keep(ghost_.size());
     for (std::size_t i = 0; i < keep.size(); ++i) keep[i] = ghost_[i] ? 0 : 1;
     particles.keep_only(keep);
@@ -205,22 +230,42 @@ class Mpi {
       return cells_3_;
   }
 
-  /// The boxes bisected again on the processes' particles when one holds too many.
+  /// The boxes bisected again when one process carries too much of the load: the time its
+  /// steps computed since the last check (waits for the others left out), or before any step
+  /// its particle count. Each particle weighs its process's load per particle, so the new
+  /// boxes share the measured work (a fluid particle costs more than a wall's). The state does
+  /// not depend on the boxes, so the timings' noise moves none of it.
   template <int Dim, class Particles, class Neighbours>
-  void rebalance(Particles& particles, const Neighbours& neighbours) {
+  void rebalance(Particles& particles, const Neighbours& neighbours, bool always = false) {
     if (++steps_since_check_ < rebalance_interval_) return;
     steps_since_check_ = 0;
-    const auto local = static_cast<double>(particles.size());
-    if (!(max(local) > max_imbalance_ * sum(local) / size())) return;
+    const auto count = static_cast<double>(particles.size());
+    const bool timed = min(busy_) > 0;
+    const double load = timed ? busy_ : count;
+    busy_ = 0;
+    if (!always && !(max(load) > max_imbalance_ * sum(load) / size())) return;
+    const double weight = timed && count > 0 ? load / count : 1.0;
     const auto& cells = cells_of<Dim>(particles, neighbours);
     set_boxes(
         bisect<Dim>(whole_grid<Dim>(neighbours), size(), [&](const CellBox<Dim>& b, int axis) {
-          std::vector<double> planes = plane_counts<Dim>(cells, b, axis);
+          std::vector<double> planes =
+              plane_counts<Dim>(cells, b, axis, [&](std::size_t) { return weight; });
           all_reduce_in_place(comm_, planes, MPI_SUM);
           return planes;
         }));
     ++rebalances_;
   }
+
+  using Clock = std::chrono::steady_clock;
+  /// Adds the seconds of its life to `total`.
+  struct Stopwatch {
+    explicit Stopwatch(double& total) : total_(total), start_(Clock::now()) {}
+    Stopwatch(const Stopwatch&) = delete;
+    Stopwatch& operator=(const Stopwatch&) = delete;
+    ~Stopwatch() { total_ += std::chrono::duration<double>(Clock::now() - start_).count(); }
+    double& total_;
+    Clock::time_point start_;
+  };
 
   /// Every particle outside this process's box sent to the process whose box holds it.
   template <int Dim, class Particles, class Neighbours>
@@ -353,6 +398,9 @@ class Mpi {
   bool halo_built_ = false;  ///< during a step of several processes
   bool fresh_ = false;       ///< the halo was gathered and nothing has moved since
   std::size_t rebalances_ = 0;
+  Clock::time_point step_start_{};
+  mutable double waiting_ = 0;  ///< this step's seconds in MPI calls that wait for the others
+  double busy_ = 0;             ///< seconds the steps since the last check computed
   std::size_t halo_size_ = 0;
 };
 

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -71,25 +72,48 @@ class Reader {
 }  // namespace detail
 
 /// Hash of the persistent state (time, steps and every non-transient field), for summary.json:
-/// two runs with equal hashes ended in bit-identical states.
+/// two runs with equal hashes ended in bit-identical states. With a distributed decomposition
+/// it is the sum over the particles of each one's hash (combined over the processes), so that
+/// it depends on neither the storage order nor the number of processes.
 template <class Solver>
 [[nodiscard]] std::uint64_t state_hash(const Solver& solver) {
   const double time = solver.time();
   const auto steps = static_cast<std::uint64_t>(solver.steps());
   std::uint64_t hash = fnv1a(&time, sizeof time);
   hash = fnv1a(&steps, sizeof steps, hash);
-  solver.particles().for_each_field([&](auto tag, const auto& column) {
-    if constexpr (!decltype(tag)::transient)
-      hash = fnv1a(column.data(), column.size() * sizeof(column[0]), hash);
-  });
-  return hash;
+  const auto& particles = solver.particles();
+  if constexpr (Solver::distributed) {
+    std::uint64_t sum = 0;
+    for (std::size_t i = 0; i < particles.size(); ++i) {
+      std::uint64_t one = hash;
+      particles.for_each_field([&](auto tag, const auto& column) {
+        if constexpr (!decltype(tag)::transient) one = fnv1a(&column[i], sizeof(column[i]), one);
+      });
+      sum += one;
+    }
+    return solver.decomposition().sum(sum);
+  } else {
+    particles.for_each_field([&](auto tag, const auto& column) {
+      if constexpr (!decltype(tag)::transient)
+        hash = fnv1a(column.data(), column.size() * sizeof(column[0]), hash);
+    });
+    return hash;
+  }
 }
+
+namespace detail {
+/// The file of piece k of a distributed checkpoint at `path`: "<path>.<k>".
+[[nodiscard]] inline std::filesystem::path piece_path(const std::filesystem::path& path, int k) {
+  return std::filesystem::path(path.string() + "." + std::to_string(k));
+}
+inline constexpr std::string_view pieces_header = "silt checkpoint pieces ";
+}  // namespace detail
 
 /// Writes the solver's persistent state to `path` atomically: magic, version, dimension,
 /// scalar size, particle count, time, steps, then each non-transient field (name, element size,
 /// bytes), then an FNV-1a checksum of everything before it.
 template <class Solver>
-void write_checkpoint(const Solver& solver, const std::filesystem::path& path) {
+void write_checkpoint_file(const Solver& solver, const std::filesystem::path& path) {
   std::string out(detail::checkpoint_magic, sizeof detail::checkpoint_magic);
   detail::append_raw(out, checkpoint_version);
   detail::append_raw(out, static_cast<std::uint32_t>(Solver::dimension));
@@ -111,14 +135,39 @@ void write_checkpoint(const Solver& solver, const std::filesystem::path& path) {
   write_file_atomically(path, out);
 }
 
-/// Restores a checkpoint written by write_checkpoint into `solver`, which must have the same
-/// composition (dimension, precision, fields) and scene (the checkpoint may hold fewer particles
-/// where open faces of the domain removed some). Throws std::invalid_argument
-/// (bad input: the examples exit with code 2) naming the file for a missing, truncated or
-/// corrupted file, another format version, or a checkpoint of another composition; the solver
-/// is left untouched then.
+/// Writes the solver's persistent state to `path` (write_checkpoint_file). With a distributed
+/// decomposition every process writes its particles to piece "<path>.<rank>", and then the
+/// first process writes `path` itself, one line naming the number of pieces; every process
+/// must call it.
 template <class Solver>
-void read_checkpoint(Solver& solver, const std::filesystem::path& path) {
+void write_checkpoint(const Solver& solver, const std::filesystem::path& path) {
+  if constexpr (Solver::distributed) {
+    const auto& group = solver.decomposition();
+    write_checkpoint_file(solver, detail::piece_path(path, group.rank()));
+    static_cast<void>(group.sum(1));  // every piece written before the list of them
+    if (group.rank() == 0)
+      write_file_atomically(
+          path, std::string(detail::pieces_header) + std::to_string(group.size()) + "\n");
+  } else {
+    write_checkpoint_file(solver, path);
+  }
+}
+
+namespace detail {
+/// What one checkpoint file holds.
+template <class Particles>
+struct CheckpointState {
+  Particles particles;
+  double time = 0;
+  std::uint64_t steps = 0;
+};
+
+/// Reads one checkpoint file of `solver`'s composition; with `whole`, one holding the scene's
+/// particles (fewer only where open faces removed some).
+template <class Solver>
+CheckpointState<typename Solver::Particles> read_checkpoint_file(const Solver& solver,
+                                                                 const std::filesystem::path& path,
+                                                                 bool whole) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw std::invalid_argument("cannot open checkpoint " + path.string());
   const std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
@@ -144,7 +193,7 @@ void read_checkpoint(Solver& solver, const std::filesystem::path& path) {
     fail("was written by a solver of another dimension or precision");
   const auto count = reader.read<std::uint64_t>();
   if (count > solver.scene_count() ||
-      (count != solver.scene_count() && !solver.config().has_open_faces()))
+      (whole && count != solver.scene_count() && !solver.config().has_open_faces()))
     fail("holds another number of particles than this scene");
   const auto time = reader.read<double>();
   const auto steps = reader.read<std::uint64_t>();
@@ -163,7 +212,71 @@ void read_checkpoint(Solver& solver, const std::filesystem::path& path) {
     }
   });
   if (reader.offset() != body) fail("has data past its last field");
-  solver.restore_state(std::move(restored), time, static_cast<std::size_t>(steps));
+  return {std::move(restored), time, steps};
+}
+
+/// The number of pieces a distributed checkpoint's list at `path` names.
+inline int checkpoint_pieces(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::string line;
+  if (!in || !std::getline(in, line) || !line.starts_with(pieces_header))
+    throw std::invalid_argument("checkpoint " + path.string() +
+                                " is not the list of a distributed checkpoint's pieces (write "
+                                "it with a distributed solver)");
+  const int pieces = std::atoi(line.c_str() + pieces_header.size());
+  if (pieces < 1) throw std::invalid_argument("checkpoint " + path.string() + " names no pieces");
+  return pieces;
+}
+}  // namespace detail
+
+/// Restores a checkpoint written by write_checkpoint into `solver`, which must have the same
+/// composition (dimension, precision, fields) and scene (the checkpoint may hold fewer particles
+/// where open faces of the domain removed some). Throws std::invalid_argument
+/// (bad input: the examples exit with code 2) naming the file for a missing, truncated or
+/// corrupted file, another format version, or a checkpoint of another composition; the solver
+/// is left untouched then.
+/// With a distributed decomposition, process r reads pieces r, r + P, r + 2P, ... of the
+/// checkpoint (P processes), so that it restarts on any number of processes; an error on any
+/// process is thrown on all, and the solver is then left untouched. Every process must call it.
+template <class Solver>
+void read_checkpoint(Solver& solver, const std::filesystem::path& path) {
+  if constexpr (Solver::distributed) {
+    const auto& group = solver.decomposition();
+    std::string error;
+    detail::CheckpointState<typename Solver::Particles> state;
+    try {
+      const int pieces = detail::checkpoint_pieces(path);
+      bool first = true;
+      for (int k = group.rank(); k < pieces; k += group.size()) {
+        auto piece = detail::read_checkpoint_file(solver, detail::piece_path(path, k), false);
+        if (first) {
+          state.time = piece.time;
+          state.steps = piece.steps;
+          state.particles.resize(0);
+          first = false;
+        } else if (piece.time != state.time || piece.steps != state.steps) {
+          throw std::invalid_argument("checkpoint " + path.string() +
+                                      ": its pieces are of different steps");
+        }
+        state.particles.append(piece.particles);
+      }
+    } catch (const std::invalid_argument& failure) {
+      error = failure.what();
+    }
+    if (group.sum(error.empty() ? 0 : 1) > 0)
+      throw std::invalid_argument(error.empty() ? "checkpoint " + path.string() +
+                                                      ": another process could not read it"
+                                                : error);
+    // Processes that read no piece take the time and step of the others.
+    state.time = group.max(state.time);
+    state.steps = group.max(state.steps);
+    solver.restore_state(std::move(state.particles), state.time,
+                         static_cast<std::size_t>(state.steps));
+  } else {
+    auto state = detail::read_checkpoint_file(solver, path, true);
+    solver.restore_state(std::move(state.particles), state.time,
+                         static_cast<std::size_t>(state.steps));
+  }
 }
 
 }  // namespace silt::io

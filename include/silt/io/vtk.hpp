@@ -287,6 +287,36 @@ class VtuFrame {
     return out;
   }
 
+  /// A parallel file (.pvtu) over pieces of frames with this frame's arrays, each piece a
+  /// .vtu at `sources` (relative to the .pvtu): how ParaView reads one frame of a
+  /// distributed run.
+  [[nodiscard]] std::string pvtu(std::span<const std::string> sources) const {
+    std::string out =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"PUnstructuredGrid\" version=\"1.0\" "
+        "byte_order=\"";
+    out += std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
+    out += "\" header_type=\"UInt64\">\n  <PUnstructuredGrid GhostLevel=\"0\">\n";
+    const auto declare = [&](const Array& array) {
+      out += "      <PDataArray type=\"";
+      out += array.type;
+      out += "\" Name=\"";
+      detail::append_xml_escaped(out, array.name);
+      out += "\" NumberOfComponents=\"" + std::to_string(array.components) + "\"/>\n";
+    };
+    out += "    <PPointData>\n";
+    for (const Array& field : fields_) declare(field);
+    out += "    </PPointData>\n    <PPoints>\n";
+    declare(points_);
+    out += "    </PPoints>\n";
+    for (const std::string& source : sources) {
+      out += "    <Piece Source=\"";
+      detail::append_xml_escaped(out, source);
+      out += "\"/>\n";
+    }
+    out += "  </PUnstructuredGrid>\n</VTKFile>\n";
+    return out;
+  }
+
  private:
   struct Array {
     std::string name;
@@ -350,11 +380,18 @@ class VtkSeries {
  public:
   /// A series written under out_dir in the given encoding; the folders are created on the
   /// first write. Throws std::invalid_argument for an encoding the build lacks.
+  /// With `pieces` > 1 each of that many processes writes piece `piece` of every frame
+  /// (frames/frame_NNNNNN_<piece>.vtu), and piece 0 also the frame's .pvtu over the pieces and
+  /// frames.pvd listing the .pvtu files.
   explicit VtkSeries(std::filesystem::path out_dir,
-                     VtkEncoding encoding = VtkEncoding::appended_raw)
-      : out_dir_(std::move(out_dir)), encoding_(encoding) {
+                     VtkEncoding encoding = VtkEncoding::appended_raw, int piece = 0,
+                     int pieces = 1)
+      : out_dir_(std::move(out_dir)), encoding_(encoding), piece_(piece), pieces_(pieces) {
     if (!vtk_encoding_available(encoding))
       throw std::invalid_argument("VtkSeries: zlib frames need a build with SILT_WITH_ZLIB");
+    if (pieces < 1 || piece < 0 || piece >= pieces)
+      throw std::invalid_argument("VtkSeries: piece " + std::to_string(piece) + " of " +
+                                  std::to_string(pieces) + " pieces");
   }
 
   /// Writes the next frame atomically, then rewrites frames.pvd (atomically) to list every
@@ -362,8 +399,19 @@ class VtkSeries {
   void write(double time, const VtuFrame& frame) {
     if (!std::isfinite(time)) throw std::invalid_argument("VtkSeries: time must be finite");
     if (times_.empty()) std::filesystem::create_directories(out_dir_ / "frames");
-    write_file_atomically(out_dir_ / frame_path(times_.size()), frame.xml(encoding_));
+    const std::size_t k = times_.size();
+    if (pieces_ == 1) {
+      write_file_atomically(out_dir_ / frame_path(k), frame.xml(encoding_));
+    } else {
+      write_file_atomically(out_dir_ / piece_path(k, piece_), frame.xml(encoding_));
+      if (piece_ == 0) {
+        std::vector<std::string> sources;
+        for (int p = 0; p < pieces_; ++p) sources.push_back(piece_path(k, p).filename().string());
+        write_file_atomically(out_dir_ / listed_path(k), frame.pvtu(sources));
+      }
+    }
     times_.push_back(time);
+    if (piece_ != 0) return;
     std::string pvd =
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"1.0\" byte_order=\"";
     pvd += std::endian::native == std::endian::little ? "LittleEndian" : "BigEndian";
@@ -373,7 +421,7 @@ class VtkSeries {
       const auto end = std::to_chars(buffer, buffer + sizeof buffer, times_[k]).ptr;
       pvd += "    <DataSet timestep=\"" + std::string(buffer, end) +
              "\" group=\"\" part=\"0\" file=\"";
-      detail::append_xml_escaped(pvd, frame_path(k).generic_string());
+      detail::append_xml_escaped(pvd, listed_path(k).generic_string());
       pvd += "\"/>\n";
     }
     pvd += "  </Collection>\n</VTKFile>\n";
@@ -386,14 +434,29 @@ class VtkSeries {
   [[nodiscard]] std::filesystem::path pvd_path() const { return out_dir_ / "frames.pvd"; }
   /// Path of frame k relative to out_dir: frames/frame_%06d.vtu.
   [[nodiscard]] static std::filesystem::path frame_path(std::size_t k) {
-    std::string digits = std::to_string(k);
-    if (digits.size() < 6) digits.insert(0, 6 - digits.size(), '0');
-    return std::filesystem::path("frames") / ("frame_" + digits + ".vtu");
+    return std::filesystem::path("frames") / (frame_stem(k) + ".vtu");
+  }
+  /// The file frames.pvd lists for frame k: frame_path(k), or over pieces its .pvtu.
+  [[nodiscard]] std::filesystem::path listed_path(std::size_t k) const {
+    return pieces_ == 1 ? frame_path(k)
+                        : std::filesystem::path("frames") / (frame_stem(k) + ".pvtu");
+  }
+  /// Path of piece p of frame k relative to out_dir: frames/frame_%06d_<p>.vtu.
+  [[nodiscard]] static std::filesystem::path piece_path(std::size_t k, int p) {
+    return std::filesystem::path("frames") / (frame_stem(k) + "_" + std::to_string(p) + ".vtu");
   }
 
  private:
+  [[nodiscard]] static std::string frame_stem(std::size_t k) {
+    std::string digits = std::to_string(k);
+    if (digits.size() < 6) digits.insert(0, 6 - digits.size(), '0');
+    return "frame_" + digits;
+  }
+
   std::filesystem::path out_dir_;
   VtkEncoding encoding_;
+  int piece_;
+  int pieces_;
   std::vector<double> times_;
 };
 

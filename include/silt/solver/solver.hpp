@@ -177,19 +177,22 @@ class Solver {
   /// Replaces the particle state, the time and the step count (restart from a checkpoint, see
   /// io::read_checkpoint). The particles are the scene's, less those an open face has removed:
   /// without open faces the count must not change.
+  /// With a distributed decomposition each process passes any part of the particles (the
+  /// counts are checked over all processes) and they go to their boxes' processes; every
+  /// process must call it.
   void restore_state(Particles particles, double time, std::size_t steps) {
-    static_assert(!distributed, "restore_state: a distributed checkpoint is not supported yet");
-    if (particles.size() > scene_count_ ||
-        (particles.size() != scene_count_ && !config_.has_open_faces()))
+    const std::size_t count = decomposition_.sum(particles.size());
+    if (count > scene_count_ || (count != scene_count_ && !config_.has_open_faces()))
       throw std::invalid_argument(
           "restore_state: the particle count differs from the scene's (fewer only where open "
           "faces removed some)");
     particles_ = std::move(particles);
     time_ = time;
     steps_ = steps;
+    decomposition_.readopt(particles_, neighbours_);
     fluid_count_ = count_fluid();
-    removed_ = scene_count_ - particles_.size();
-    neighbours_.sort_particles(particles_);
+    // Counted once, by the first process, so that the processes' counts add up.
+    removed_ = decomposition_.rank() == 0 ? scene_count_ - count : 0;
   }
 
   // --- The integrator's and the policies' interface -------------------------------------
