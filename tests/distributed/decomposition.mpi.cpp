@@ -21,10 +21,12 @@
 #include <silt/silt.hpp>
 #include <sstream>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
 #include "dam_break_3d/dam_break_3d.hpp"
+#include "movable_bed_dam_break/movable_bed_dam_break.hpp"
 #include "water_dam_break/water_dam_break.hpp"
 
 namespace {
@@ -72,6 +74,7 @@ std::vector<int> owners(const S& solver) {
 template <class Shared, class Plain>
 void compare(const std::string& name, Shared& shared, Shared alone, Plain plain, int steps,
              double plain_tolerance, bool must_migrate = true) {
+  shared.adopt();  // until now every process held the whole scene
   const std::vector<int> first_owner = owners(shared);
   for (int s = 0; s < steps; ++s) {
     shared.step();
@@ -206,6 +209,60 @@ void bingham_collapse() {
           1e-12);
 }
 
+/// The movable bed of Spinewine (2005), two phases, effective pressure EffectivePressure (the
+/// Terzaghi column reaching across processes, or Fourtakas & Rogers per particle), densities
+/// at rest column by column, explicit viscosity (the implicit solve is not distributed yet).
+template <class EffectivePressure>
+void movable_bed(const std::string& name, int steps) {
+  examples::MovableBedDamBreak setup;
+  setup.dx = 0.025;
+  using Stage = viscous_stage::Explicit;
+  using Plain = examples::MovableBedDamBreak::SolverWith<EffectivePressure, Stage>;
+  using Shared =
+      silt::Solver<2, examples::MovableBedDamBreak::Phases, EffectivePressure,
+                   boundary::DynamicNoSlip, diffusion::DeltaSph, Stage, distributed::Mpi>;
+  const auto make = [&]<class S>(std::type_identity<S>, const auto&... extra) {
+    SolverConfig<2> config;
+    config.particle_spacing = setup.dx;
+    config.smoothing_ratio = setup.smoothing_ratio;
+    S solver(config, setup.scene(), setup.phases(), extra...);
+    solver.initialise_at_rest();
+    return solver;
+  };
+  auto shared = make(std::type_identity<Shared>{}, distributed::Mpi(MPI_COMM_WORLD));
+  compare(name, shared, make(std::type_identity<Shared>{}, distributed::Mpi(MPI_COMM_SELF)),
+          make(std::type_identity<Plain>{}), steps, 1e-12, false);
+}
+
+/// A sediment bed under water in a tank taller than wide, so that the boxes are cut across
+/// the columns: the Terzaghi column's surface must come from the process above.
+void tall_bed() {
+  examples::MovableBedDamBreak setup;
+  setup.dx = 0.025;
+  using EffectivePressure = effective_pressure::TerzaghiColumn;
+  using Plain =
+      examples::MovableBedDamBreak::SolverWith<EffectivePressure, viscous_stage::Explicit>;
+  using Shared = silt::Solver<2, examples::MovableBedDamBreak::Phases, EffectivePressure,
+                              boundary::DynamicNoSlip, diffusion::DeltaSph, viscous_stage::Explicit,
+                              distributed::Mpi>;
+  const auto make = [&]<class S>(std::type_identity<S>, const auto&... extra) {
+    Scene<2> scene(setup.dx);
+    scene.add_fluid_block({{0, 0}, {0.2, 0.5}}, phase::sediment);
+    scene.add_fluid_block({{0, 0.5}, {0.2, 1.0}}, phase::water);
+    scene.add_tank({{0, 0}, {0.2, 1.2}}, setup.wall_layers());
+    SolverConfig<2> config;
+    config.particle_spacing = setup.dx;
+    config.smoothing_ratio = setup.smoothing_ratio;
+    S solver(config, scene, setup.phases(), extra...);
+    solver.initialise_at_rest();
+    return solver;
+  };
+  auto shared = make(std::type_identity<Shared>{}, distributed::Mpi(MPI_COMM_WORLD));
+  compare("sediment under water in a tall tank (Terzaghi column across processes)", shared,
+          make(std::type_identity<Shared>{}, distributed::Mpi(MPI_COMM_SELF)),
+          make(std::type_identity<Plain>{}), 200, 1e-12, false);
+}
+
 /// Water filling a periodic box, every particle at one velocity U, no gravity: the pressure
 /// is uniform and the velocity differences are zero, so every pair term cancels and each
 /// particle moves to x0 + U t (the periodic image), whichever process it has moved to.
@@ -260,6 +317,11 @@ int main(int argc, char** argv) {
     water_dam_break();
     tank_3d();
     bingham_collapse();
+    movable_bed<effective_pressure::TerzaghiColumn>("movable bed (Terzaghi column, dx = 0.025 m)",
+                                                    300);
+    movable_bed<effective_pressure::FourtakasRogers>(
+        "movable bed (Fourtakas & Rogers, dx = 0.025 m)", 100);
+    tall_bed();
     translation();
   } catch (const std::exception& error) {
     std::fprintf(stderr, "rank %d: %s\n", rank(), error.what());

@@ -31,7 +31,7 @@ namespace silt {
 ///   bool owns(Index i) const;          // particle i is this process's, not a halo copy
 ///   int rank() const; int size() const;  // this process and the number of processes
 ///   T min(T), max(T), sum(T) const;    // over all processes
-///   void sum_each(std::vector<T>&) const;  // element by element, over all processes
+///   void sum_each(std::vector<T>&), max_each(...) const;  // element by element, over all
 ///   template <class F> void agree(F&& check);  // check() on every process; a SimulationError
 ///                                              // one of them throws, thrown on all
 /// };

@@ -42,6 +42,8 @@ struct SingleProcess {
   }
   template <class T>
   static void sum_each(std::vector<T>& /*values*/) {}
+  template <class T>
+  static void max_each(std::vector<T>& /*values*/) {}
   /// After restore_state: nothing to hand out.
   template <class Particles, class Neighbours>
   void readopt(Particles& particles, Neighbours& neighbours) {

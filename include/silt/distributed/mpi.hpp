@@ -94,6 +94,10 @@ class Mpi {
   void sum_each(std::vector<T>& values) const {
     all_reduce_in_place(comm_, values, MPI_SUM);
   }
+  template <class T>
+  void max_each(std::vector<T>& values) const {
+    all_reduce_in_place(comm_, values, MPI_MAX);
+  }
 
   template <class Particles, class Neighbours>
   void adopt(Particles& particles, Neighbours& neighbours) {

@@ -24,6 +24,7 @@ struct FourtakasRogers {
   using family = silt::family::effective_pressure;
   using fields = detail::TypeList<field::EffectivePressure>;
   static constexpr bool enabled = true;
+  static constexpr bool distributes = true;  ///< per particle
 
   /// P_eff of every particle (effective_pressure::subtract_pore_pressure).
   template <class Particles, class Materials, int Dim, class Scalar>

@@ -13,6 +13,7 @@
 #include <silt/core/fields.hpp>
 #include <silt/core/types.hpp>
 #include <silt/core/validate.hpp>
+#include <silt/decomposition/single_process.hpp>
 #include <silt/effective_pressure/concept.hpp>
 #include <span>
 #include <vector>
@@ -34,17 +35,22 @@ class TerzaghiColumn {
   using family = silt::family::effective_pressure;
   using fields = detail::TypeList<field::EffectivePressure>;
   static constexpr bool enabled = true;
+  static constexpr bool distributes = true;  ///< the surfaces are a maximum over processes
 
   double column_width = 1.0;  ///< column width in particle spacings
 
-  /// The column surfaces from the particles now, then P_eff of every particle.
-  template <class Particles, class Materials, int Dim, class Scalar>
+  /// The column surfaces from the particles now, then P_eff of every particle. With a
+  /// distributed decomposition `group` (decomposition/concept.hpp), each surface is the highest
+  /// over the processes.
+  template <class Particles, class Materials, int Dim, class Scalar,
+            class Group = decomposition::SingleProcess>
   void update(Particles& particles, const Materials& materials, const Box<Dim, Scalar>& domain,
-              Scalar spacing, Scalar gravity) {
+              Scalar spacing, Scalar gravity, const Group& group = {}) {
     const auto& x = particles.template get<field::Position>();
     const auto& kind = particles.template get<field::ParticleKind>();
     update_surfaces(std::span<const Vec<Dim, Scalar>>(x.data(), x.size()),
                     std::span<const field::Kind>(kind.data(), kind.size()), domain, spacing);
+    group.max_each(top_);
     effective_pressure::subtract_pore_pressure(particles, materials, [&](Index i) {
       return pore_pressure(x[i], Scalar(0), materials, gravity);
     });

@@ -111,8 +111,6 @@ class Solver {
     scene_count_ = scene.particles().size();
     neighbours_.sort_particles(particles_);
     detail::check_overlaps(particles_, neighbours_, config_.particle_spacing);
-    decomposition_.adopt(particles_, neighbours_);
-    if constexpr (distributed) fluid_count_ = count_fluid();
   }
 
   /// Whether a failed step() leaves the solver at the state that step started from (the
@@ -126,6 +124,7 @@ class Solver {
   /// below SolverConfig::min_time_step; where restores_last_good_state, the solver is then
   /// back at the state, time and step count the failed step started from.
   Scalar step() {
+    adopt();
     decomposition_.distribute(particles_, neighbours_);
     const double start_time = time_;
     const std::size_t start_steps = steps_;
@@ -169,10 +168,7 @@ class Solver {
   }
   /// Sets every particle's density to equilibrium at rest, column by column (initial::at_rest):
   /// for layered fluids such as a sediment bed under water, on the scene lattice.
-  void initialise_at_rest() {
-    static_assert(!distributed, "initialise_at_rest: the columns may cross processes");
-    initial::at_rest(*this);
-  }
+  void initialise_at_rest() { initial::at_rest(*this); }
 
   /// Replaces the particle state, the time and the step count (restart from a checkpoint, see
   /// io::read_checkpoint). The particles are the scene's, less those an open face has removed:
@@ -190,6 +186,7 @@ class Solver {
     time_ = time;
     steps_ = steps;
     decomposition_.readopt(particles_, neighbours_);
+    adopted_ = true;
     fluid_count_ = count_fluid();
     // Counted once, by the first process, so that the processes' counts add up.
     removed_ = decomposition_.rank() == 0 ? scene_count_ - count : 0;
@@ -202,6 +199,7 @@ class Solver {
   /// each policy's time_step_bound() where it has one.
   /// With a distributed decomposition, call it through step(), which gathers the halo.
   Scalar evaluate_rates() {
+    adopt();
     update_halo();
     const auto& x = particles_.template get<field::Position>();
     neighbours_.refresh(std::span<const VecType>(x.data(), x.size()));
@@ -217,6 +215,18 @@ class Solver {
     const Scalar force_dt = detail::force_pass(*this);
     const Scalar dt = decomposition_.min(detail::policy_rates(*this, policies(), force_dt));
     return config_.fixed_time_step > 0 ? static_cast<Scalar>(config_.fixed_time_step) : dt;
+  }
+  /// With a distributed decomposition: shares the particles among the processes now, each
+  /// keeping its box's (the first step() or evaluate_rates() does it otherwise). Until then
+  /// every process holds the whole scene, so that initialise_hydrostatic(), initialise_at_rest()
+  /// and any setting of the initial state see all of it. Every process must call it.
+  void adopt() {
+    if constexpr (distributed) {
+      if (adopted_) return;
+      decomposition_.adopt(particles_, neighbours_);
+      fluid_count_ = count_fluid();
+      adopted_ = true;
+    }
   }
   /// Brings the halo's copies of every field up to date (decomposition/concept.hpp): before
   /// each pass over the neighbours. Nothing without a distributed decomposition.
@@ -351,10 +361,17 @@ class Solver {
     const auto n = static_cast<std::int64_t>(particles_.size());
     parallel::for_each(
         n, [&](std::int64_t i) { materials_.prepare(static_cast<Index>(i), particles_); });
-    if constexpr (EffectivePressure::enabled)
-      effective_.update(particles_, materials_, domain(),
-                        static_cast<Scalar>(config_.particle_spacing),
-                        static_cast<Scalar>(config_.gravity.norm()));
+    if constexpr (EffectivePressure::enabled) {
+      const auto dx = static_cast<Scalar>(config_.particle_spacing);
+      const auto g = static_cast<Scalar>(config_.gravity.norm());
+      // A model that reduces over the particles takes the decomposition (TerzaghiColumn).
+      if constexpr (requires {
+                      effective_.update(particles_, materials_, domain(), dx, g, decomposition_);
+                    })
+        effective_.update(particles_, materials_, domain(), dx, g, decomposition_);
+      else
+        effective_.update(particles_, materials_, domain(), dx, g);
+    }
   }
 
   SolverConfig<Dim> config_;
@@ -374,6 +391,7 @@ class Solver {
   std::size_t fluid_count_ = 0;
   std::size_t scene_count_ = 0;  ///< particles in the scene
   std::size_t removed_ = 0;      ///< fluid particles removed through open faces
+  bool adopted_ = false;         ///< a distributed decomposition has shared the particles
   double time_ = 0.0;
   std::size_t steps_ = 0;
   Scalar last_dt_ = 0;

@@ -60,6 +60,13 @@ inline constexpr bool known_family_v =
                family::phases, family::effective_pressure, family::viscous_stage, family::transport,
                family::decomposition>;
 
+/// Whether policy P works under a distributed decomposition (`static constexpr bool
+/// distributes = true;`): it is per particle, or reduces through the decomposition.
+template <class P>
+inline constexpr bool distributes_v = requires {
+  requires P::distributes;
+};
+
 template <class F, class... Ps>
 inline constexpr int count_family_v = (0 + ... + (std::is_same_v<family_of_t<Ps>, F> ? 1 : 0));
 
@@ -200,11 +207,13 @@ struct Composition {
   static_assert(DecompositionPolicy<decomposition, particles>,
                 "silt::Solver: the decomposition policy does not satisfy "
                 "silt::DecompositionPolicy (see silt/decomposition/concept.hpp)");
-  // What a halo exchange before each pass cannot give yet: the Terzaghi column and the
-  // implicit solve reach beyond a rank's neighbours.
+  // What a halo exchange before each pass cannot give yet: an effective-pressure model that
+  // does not say it distributes (the Darcy solve) and the implicit solve reach beyond a
+  // rank's neighbours.
   static_assert(!decomposition::distributed ||
-                    (!effective_pressure::enabled && !viscous_stage::implicit),
-                "silt::Solver: a distributed decomposition does not yet support an "
+                    ((!effective_pressure::enabled ||
+                      distributes_v<effective_pressure>)&&!viscous_stage::implicit),
+                "silt::Solver: a distributed decomposition does not yet support this "
                 "effective-pressure model or an implicit viscous stage");
 };
 
