@@ -37,6 +37,7 @@ if(SILT_WITH_MPI)
   add_library(silt_distributed INTERFACE)
   add_library(silt::distributed ALIAS silt_distributed)
   target_link_libraries(silt_distributed INTERFACE silt MPI::MPI_CXX)
+  set_target_properties(silt_distributed PROPERTIES EXPORT_NAME distributed)
 endif()
 
 # Install: headers, exported target, package config (find_package(silt CONFIG)).
@@ -54,6 +55,12 @@ if(SILT_INSTALL)
     ${CMAKE_CURRENT_BINARY_DIR}/siltConfigVersion.cmake
     DESTINATION ${CMAKE_INSTALL_DATADIR}/silt/cmake)
   install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DATADIR}/doc/silt)
+  # silt::distributed, for find_package(silt CONFIG COMPONENTS distributed).
+  if(SILT_WITH_MPI)
+    install(TARGETS silt_distributed EXPORT siltDistributedTargets)
+    install(EXPORT siltDistributedTargets NAMESPACE silt::
+      DESTINATION ${CMAKE_INSTALL_DATADIR}/silt/cmake)
+  endif()
 endif()
 
 # silt's own programs (never the library's users) get warnings on.
