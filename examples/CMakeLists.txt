@@ -9,10 +9,13 @@ foreach(dir IN LISTS silt_example_dirs)
     silt_project_options(${name})
   endif()
 endforeach()
-# With SILT_WITH_MPI, dam_break_3d runs on distributed::Mpi (mpirun -np N dam_break_3d ...).
+# With SILT_WITH_MPI, the water examples run on distributed::Mpi (mpirun -np N <example> ...;
+# common/processes.hpp).
 if(SILT_WITH_MPI)
-  target_link_libraries(dam_break_3d PRIVATE silt::distributed)
-  target_compile_definitions(dam_break_3d PRIVATE SILT_WITH_MPI=1)
+  foreach(name IN ITEMS dam_break_3d water_dam_break)
+    target_link_libraries(${name} PRIVATE silt::distributed)
+    target_compile_definitions(${name} PRIVATE SILT_WITH_MPI=1)
+  endforeach()
 endif()
 
 # Command-line behaviour of the examples (run with the tests).
@@ -167,6 +170,13 @@ if(SILT_BUILD_TESTS)
         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpirun_restart_dam_break_3d -DCHECKPOINT_EVERY=0.01
         "-DLAUNCH=${mpirun};2;--oversubscribe" "-DRESUME_LAUNCH=${mpirun};3;--oversubscribe"
         "-DARGS=--dx;0.04;--t-end;0.03;--frames-every;0;--threads;1" -P ${check})
+    add_test(NAME example.water_dam_break.mpirun_same_state_on_1_and_3_processes
+      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=same_state
+        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpirun_same_water_dam_break
+        "-DLAUNCH=${mpirun};3;--oversubscribe" "-DLAUNCH_B=${mpirun};1"
+        "-DARGS=--dx;0.02;--t-end;0.05;--frames-every;0;--threads;1" -P ${check})
+    set_tests_properties(example.water_dam_break.mpirun_same_state_on_1_and_3_processes
+      PROPERTIES ENVIRONMENT "${mpi_env}" PROCESSORS 2 LABELS distributed)
     set_tests_properties(example.dam_break_3d.mpirun_smoke
       example.dam_break_3d.mpirun_same_state_on_1_and_2_processes
       example.dam_break_3d.mpirun_restart_on_3_processes_from_2

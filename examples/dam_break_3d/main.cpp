@@ -14,20 +14,14 @@
 #include <sstream>
 #include <string>
 
+#include "../common/processes.hpp"
 #include "../common/water_options.hpp"
 #include "dam_break_3d.hpp"
 
-#ifdef SILT_WITH_MPI
-#include <silt/distributed/mpi.hpp>
-using Solver = silt::Solver<3, silt::diffusion::DeltaSph, silt::distributed::Mpi>;
-#else
-using Solver = silt::examples::MarinDamBreak::Solver;
-#endif
+using Solver = silt::examples::on_processes_t<silt::examples::MarinDamBreak::Solver>;
 
 int main(int argc, char** argv) {
-#ifdef SILT_WITH_MPI
-  silt::distributed::Session session(argc, argv);
-#endif
+  const silt::examples::Processes processes(argc, argv);
   return silt::app::guarded_main("dam_break_3d", [&] {
     silt::examples::MarinDamBreak setup;
     silt::app::RunOptions defaults;

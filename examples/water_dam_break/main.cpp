@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Water dam break (Martin & Moyce 1952; Koshizuka & Oka 1996). Writes ParaView frames,
-// front.csv (t, front_m) and summary.json under --out.
+// front.csv (t, front_m) and summary.json under --out. Built with SILT_WITH_MPI it runs under
+// `mpirun -np N water_dam_break ...` (distributed::Mpi), as dam_break_3d does.
 #include <cstdio>
 #include <iostream>
 #include <silt/app/command_line.hpp>
@@ -8,10 +9,14 @@
 #include <silt/io/atomic_file.hpp>
 #include <sstream>
 
+#include "../common/processes.hpp"
 #include "../common/water_options.hpp"
 #include "water_dam_break.hpp"
 
+using Solver = silt::examples::on_processes_t<silt::examples::WaterDamBreak::Solver>;
+
 int main(int argc, char** argv) {
+  const silt::examples::Processes processes(argc, argv);
   return silt::app::guarded_main("water_dam_break", [&] {
     silt::examples::WaterDamBreak setup;
     silt::app::RunOptions defaults;
@@ -35,7 +40,9 @@ int main(int argc, char** argv) {
     setup.validate();  // before any output folder exists
     silt::app::set_thread_count(options.threads);
 
-    auto solver = setup.make_solver();
+    auto solver = setup.make_solver<Solver>();
+    const bool first_process = solver.decomposition().rank() == 0;
+    if (!first_process) options.quiet = true;  // one process reports
     std::ostringstream front_csv;
     front_csv << "t,front_m\n";
     front_csv.precision(9);
@@ -48,10 +55,10 @@ int main(int argc, char** argv) {
       while (next_sample <= s.time()) next_sample += 0.005;  // also after a restart
     });
 
-    silt::io::write_file_atomically(options.out / "front.csv", front_csv.str());
+    if (first_process) silt::io::write_file_atomically(options.out / "front.csv", front_csv.str());
     auto json = silt::app::summary("water_dam_break", solver, options, report);
     json.set("column_width_m", setup.column_width).set("final_front_m", front);
-    silt::app::write_summary(options, json);
+    if (first_process) silt::app::write_summary(options, json);
     silt::app::print_outputs(options, report, {"front.csv"});
     return 0;
   });

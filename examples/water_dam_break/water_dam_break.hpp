@@ -54,15 +54,17 @@ struct WaterDamBreak {
   }
 
   /// The surge tip's distance from the left wall: the rightmost fluid particle plus half a
-  /// spacing (so that the front is L at t = 0, as in the measurements).
-  [[nodiscard]] static double front(const Solver& solver) {
+  /// spacing (so that the front is L at t = 0, as in the measurements); over every process
+  /// with a distributed solver.
+  template <class S>
+  [[nodiscard]] static double front(const S& solver) {
     const auto& p = solver.particles();
-    const auto& x = p.get<field::Position>();
-    const auto& kind = p.get<field::ParticleKind>();
+    const auto& x = p.template get<field::Position>();
+    const auto& kind = p.template get<field::ParticleKind>();
     double tip = -1e300;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (kind[i] == field::Kind::fluid) tip = std::max(tip, static_cast<double>(x[i][0]));
-    return tip + 0.5 * solver.config().particle_spacing;
+    return solver.decomposition().max(tip) + 0.5 * solver.config().particle_spacing;
   }
 };
 
