@@ -212,11 +212,10 @@ void bingham_collapse() {
 /// The movable bed of Spinewine (2005), two phases, effective pressure EffectivePressure (the
 /// Terzaghi column reaching across processes, or Fourtakas & Rogers per particle), densities
 /// at rest column by column, explicit viscosity (the implicit solve is not distributed yet).
-template <class EffectivePressure>
-void movable_bed(const std::string& name, int steps) {
+template <class EffectivePressure, class Stage = viscous_stage::Explicit>
+void movable_bed(const std::string& name, int steps, double plain_tolerance = 1e-12) {
   examples::MovableBedDamBreak setup;
   setup.dx = 0.025;
-  using Stage = viscous_stage::Explicit;
   using Plain = examples::MovableBedDamBreak::SolverWith<EffectivePressure, Stage>;
   using Shared =
       silt::Solver<2, examples::MovableBedDamBreak::Phases, EffectivePressure,
@@ -225,13 +224,14 @@ void movable_bed(const std::string& name, int steps) {
     SolverConfig<2> config;
     config.particle_spacing = setup.dx;
     config.smoothing_ratio = setup.smoothing_ratio;
-    S solver(config, setup.scene(), setup.phases(), extra...);
+    S solver(config, setup.scene(), setup.phases(), viscous_stage::settings<Stage>(setup.implicit),
+             extra...);
     solver.initialise_at_rest();
     return solver;
   };
   auto shared = make(std::type_identity<Shared>{}, distributed::Mpi(MPI_COMM_WORLD));
   compare(name, shared, make(std::type_identity<Shared>{}, distributed::Mpi(MPI_COMM_SELF)),
-          make(std::type_identity<Plain>{}), steps, 1e-12, false);
+          make(std::type_identity<Plain>{}), steps, plain_tolerance, false);
 }
 
 /// A sediment bed under water in a tank taller than wide, so that the boxes are cut across
@@ -322,6 +322,11 @@ int main(int argc, char** argv) {
     movable_bed<effective_pressure::FourtakasRogers>(
         "movable bed (Fourtakas & Rogers, dx = 0.025 m)", 100);
     tall_bed();
+    // The implicit viscous solve: conjugate gradient with sums per cell and halo updates of
+    // its vectors. The default solver sums in other blocks, so its solves differ in round-off
+    // (4e-16 m after 100 steps, measured).
+    movable_bed<effective_pressure::TerzaghiColumn, viscous_stage::Implicit>(
+        "movable bed (Terzaghi column, implicit viscosity, dx = 0.025 m)", 100, 1e-12);
     translation();
   } catch (const std::exception& error) {
     std::fprintf(stderr, "rank %d: %s\n", rank(), error.what());

@@ -10,8 +10,10 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
+#include <silt/core/parallel.hpp>
 #include <silt/core/simulation_error.hpp>
 #include <silt/core/types.hpp>
 #include <silt/distributed/bisection.hpp>
@@ -38,9 +40,13 @@ namespace silt::distributed {
 /// processes: the state does not depend on it, to the bit. The time step is the least over the
 /// processes; the health guard runs on each and its error, the lowest rank's, is thrown on all.
 ///
-/// The scene is loaded whole on every process and each keeps its box (memory: the whole scene
-/// once per process at start); every process holds the whole cell grid. MPI calls come from
-/// the thread that runs the solver (Session: MPI_THREAD_FUNNELED).
+/// The implicit viscous stage's conjugate gradient runs on CellRows (sums per cell, the halo's
+/// entries of its vectors refreshed), so it is the same to the bit on any number of processes.
+///
+/// Every process loads the whole scene and keeps it until the solver's first step
+/// (Solver::adopt), then only its box: memory for the whole scene once per process at the
+/// start. Every process holds the whole cell grid. MPI calls come from the thread that runs
+/// the solver (Session: MPI_THREAD_FUNNELED).
 class Mpi {
  public:
   using family = silt::family::decomposition;
@@ -139,6 +145,76 @@ class Mpi {
     } else {
       neighbours.sort_particles(particles, true);
     }
+    list_owned_cells<Dim>(neighbours);
+  }
+
+  /// The halo's entries of one particle vector `values` (indexed as the particles, e.g. a
+  /// conjugate gradient's direction) refreshed from their owners. Nothing outside a step.
+  template <class T>
+  void update_vector(std::span<T> values) const {
+    if (!halo_built_) return;
+    vector_send_.clear();
+    std::vector<int> send_bytes(send_lists_.size()), recv_bytes(ghost_counts_.size());
+    for (std::size_t r = 0; r < send_lists_.size(); ++r) {
+      for (const Index i : send_lists_[r]) {
+        const auto* bytes = reinterpret_cast<const std::byte*>(&values[i]);
+        vector_send_.insert(vector_send_.end(), bytes, bytes + sizeof(T));
+      }
+      send_bytes[r] = static_cast<int>(send_lists_[r].size() * sizeof(T));
+      recv_bytes[r] = static_cast<int>(ghost_counts_[r] * sizeof(T));
+    }
+    std::vector<std::byte> received;
+    {
+      const Stopwatch wait(waiting_);
+      received = exchange(comm_, vector_send_, send_bytes, recv_bytes);
+    }
+    for (std::size_t g = 0; g < ghost_slots_.size(); ++g)
+      std::memcpy(static_cast<void*>(&values[ghost_slots_[g]]), received.data() + g * sizeof(T),
+                  sizeof(T));
+  }
+
+  /// The rows of a conjugate gradient (linear::conjugate_gradient's `rows`) over this process's
+  /// cells of `grid` (the solver's CellList): each sum is formed per cell and the cells' sums
+  /// are added in the grid's order after adding them over the processes (each cell is one
+  /// process's, the others add zeros), so the solve is the same to the bit on any number of
+  /// processes; exchange(v) is update_vector(v).
+  template <class Grid>
+  class CellRows {
+   public:
+    CellRows(const Mpi& mpi, const Grid& grid) : mpi_(mpi), grid_(grid) {}
+    template <class Sums, class Body>
+    [[nodiscard]] Sums sum(std::int64_t /*n*/, std::vector<Sums>& partial, const Body& body) const {
+      partial.assign(grid_.cell_count(), Sums::Zero());
+      const auto& cells = mpi_.owned_cells_;
+      parallel::for_each(static_cast<std::int64_t>(cells.size()), [&](std::int64_t k) {
+        const std::size_t c = cells[static_cast<std::size_t>(k)];
+        const auto [first, last] = grid_.cell_slots(c);
+        Sums sums = Sums::Zero();
+        body(std::int64_t{first}, std::int64_t{last}, sums);
+        partial[c] = sums;
+      });
+      {
+        const Stopwatch wait(mpi_.waiting_);
+        MPI_Allreduce(MPI_IN_PLACE, partial.data()->data(),
+                      static_cast<int>(partial.size() * Sums::SizeAtCompileTime), MPI_DOUBLE,
+                      MPI_SUM, mpi_.comm_);
+      }
+      Sums total = Sums::Zero();
+      for (const Sums& sums : partial) total += sums;
+      return total;
+    }
+    template <class T>
+    void exchange(std::span<T> values) const {
+      mpi_.update_vector(values);
+    }
+
+   private:
+    const Mpi& mpi_;
+    const Grid& grid_;
+  };
+  template <class Grid>
+  [[nodiscard]] CellRows<Grid> linear_rows(const Grid& grid) const {
+    return CellRows<Grid>(*this, grid);
   }
 
   template <class Particles>
@@ -192,6 +268,23 @@ class Mpi {
   }
 
  private:
+  /// This process's cells of the grid, in the grid's order (row-major, x fastest).
+  template <int Dim, class Neighbours>
+  void list_owned_cells(const Neighbours& neighbours) {
+    const CellBox<Dim> mine = box_of<Dim>(rank());
+    owned_cells_.clear();
+    const auto& grid = neighbours.cells();
+    for (std::size_t c = 0; c < grid.cell_count(); ++c) {
+      std::array<Index, Dim> cell{};
+      std::size_t rest = c;
+      for (int d = 0; d < Dim; ++d) {
+        cell[d] = static_cast<Index>(rest % grid.cell_count(d));
+        rest /= grid.cell_count(d);
+      }
+      if (mine.contains(cell)) owned_cells_.push_back(static_cast<Index>(c));
+    }
+  }
+
   template <int Dim>
   [[nodiscard]] CellBox<Dim> box_of(int r) const {
     CellBox<Dim> b;
@@ -329,6 +422,7 @@ class Mpi {
     }
     recv_bytes_.clear();
     const std::vector<std::byte> received = exchange(comm_, send_, send_bytes_, recv_bytes_);
+    ghost_counts_ = per_rank<Particles>(recv_bytes_);
     const auto owned = static_cast<Index>(particles.size());
     append(particles, received, recv_bytes_);
     neighbours.sort_particles(particles, true);
@@ -397,6 +491,9 @@ class Mpi {
   std::vector<Index> ghost_slots_;              ///< the halo's slots, rank after rank
   std::vector<unsigned char> ghost_;            ///< per particle during a step: a halo copy
   std::vector<std::byte> send_;
+  mutable std::vector<std::byte> vector_send_;
+  std::vector<std::size_t> ghost_counts_;  ///< per rank: its particles in this halo
+  std::vector<Index> owned_cells_;         ///< this process's cells, in the grid's order
   std::vector<std::array<Index, 2>> cells_2_;
   std::vector<std::array<Index, 3>> cells_3_;
   bool halo_built_ = false;  ///< during a step of several processes

@@ -40,6 +40,19 @@ template <class Sums, class Body>
 
 namespace silt::linear {
 
+/// The rows a conjugate gradient runs over on one process: all of them, each sum formed in
+/// blocks (detail::blocked_sum); no copies held by other processes to refresh. A distributed
+/// decomposition gives its own (distributed::Mpi::CellRows): its sums cover the rows it owns,
+/// in an order of its own, and exchange(v) refreshes its halo's entries of v.
+struct AllRows {
+  template <class Sums, class Body>
+  [[nodiscard]] Sums sum(std::int64_t n, std::vector<Sums>& partial, const Body& body) const {
+    return detail::blocked_sum(n, partial, body);
+  }
+  template <class T>
+  void exchange(std::span<T> /*values*/) const {}
+};
+
 /// How one linear solve ended.
 struct SolveReport {
   int iterations = 0;      ///< CG iterations taken
@@ -61,15 +74,18 @@ struct CgWorkspace {
 /// initial guess. Stops when ||b - A x|| <= tolerance ||b|| (norms over every particle and
 /// component), after max_iterations, or at a non-finite residual.
 ///
+/// `rows` (AllRows by default) says which rows the sums cover and refreshes x and the direction
+/// on other processes' rows before each product (distributed::Mpi::CellRows).
+///
 /// Each iteration makes three parallel loops over blocks of detail::sum_block rows: the
 /// product with its dot product p . A p; the updates of x, r and z with r . z and r . r; the
 /// new direction. The dot products are per component, in double whatever the Scalar, and
 /// blocked (detail::blocked_sum), so the result does not depend on the thread count.
-template <int Dim, class Scalar, class Apply>
+template <int Dim, class Scalar, class Apply, class Rows = AllRows>
 SolveReport conjugate_gradient(const Apply& apply, std::span<const Scalar> diagonal,
                                std::span<const Vec<Dim, Scalar>> b, std::span<Vec<Dim, Scalar>> x,
-                               double tolerance, int max_iterations,
-                               CgWorkspace<Dim, Scalar>& work) {
+                               double tolerance, int max_iterations, CgWorkspace<Dim, Scalar>& work,
+                               const Rows& rows = {}) {
   using Sum = Eigen::Array<double, Dim, 1>;
   using Sums = Eigen::Array<double, Dim, 3>;
   using VecType = Vec<Dim, Scalar>;
@@ -90,8 +106,9 @@ SolveReport conjugate_gradient(const Apply& apply, std::span<const Scalar> diago
   const std::span<VecType> out_q(q);
 
   // r = b - A x, z = p = r / diag; sums b . b, r . z, r . r.
+  rows.exchange(x);
   const Sums start =
-      detail::blocked_sum(n, work.partial, [&](std::int64_t first, std::int64_t last, Sums& sums) {
+      rows.sum(n, work.partial, [&](std::int64_t first, std::int64_t last, Sums& sums) {
         apply(in_x, out_q, first, last);
         for (std::int64_t i = first; i < last; ++i) {
           r[i] = b[i] - q[i];
@@ -120,24 +137,25 @@ SolveReport conjugate_gradient(const Apply& apply, std::span<const Scalar> diago
     if (report.iterations > 0)  // the new direction (the first is z)
       parallel::for_each(n, [&](std::int64_t i) { p[i] = z[i] + beta.cwiseProduct(p[i]); });
     ++report.iterations;
-    const Sum pq = detail::blocked_sum(n, work.partial,
-                                       [&](std::int64_t first, std::int64_t last, Sums& sums) {
-                                         apply(in_p, out_q, first, last);
-                                         for (std::int64_t i = first; i < last; ++i)
-                                           sums.col(0) += product(p[i], q[i]);
-                                       })
+    rows.exchange(std::span<VecType>(p));
+    const Sum pq = rows.sum(n, work.partial,
+                            [&](std::int64_t first, std::int64_t last, Sums& sums) {
+                              apply(in_p, out_q, first, last);
+                              for (std::int64_t i = first; i < last; ++i)
+                                sums.col(0) += product(p[i], q[i]);
+                            })
                        .col(0);
     const VecType alpha = (pq > 0).select(rz / pq, Sum::Zero()).template cast<Scalar>().matrix();
-    const Sums next = detail::blocked_sum(n, work.partial,
-                                          [&](std::int64_t first, std::int64_t last, Sums& sums) {
-                                            for (std::int64_t i = first; i < last; ++i) {
-                                              x[i] += alpha.cwiseProduct(p[i]);
-                                              r[i] -= alpha.cwiseProduct(q[i]);
-                                              z[i] = r[i] / diagonal[i];
-                                              sums.col(0) += product(r[i], z[i]);
-                                              sums.col(1) += product(r[i], r[i]);
-                                            }
-                                          });
+    const Sums next =
+        rows.sum(n, work.partial, [&](std::int64_t first, std::int64_t last, Sums& sums) {
+          for (std::int64_t i = first; i < last; ++i) {
+            x[i] += alpha.cwiseProduct(p[i]);
+            r[i] -= alpha.cwiseProduct(q[i]);
+            z[i] = r[i] / diagonal[i];
+            sums.col(0) += product(r[i], z[i]);
+            sums.col(1) += product(r[i], r[i]);
+          }
+        });
     const Sum rz_next = next.col(0);
     beta = (rz > 0).select(rz_next / rz, Sum::Zero()).template cast<Scalar>().matrix();
     rz = rz_next;

@@ -18,6 +18,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace silt::neighbour {
@@ -257,6 +258,11 @@ class CellList {
     return y;
   }
 
+  /// The sorted slots [first, second) of cell c (row-major, x fastest), as the last build
+  /// placed them.
+  [[nodiscard]] std::pair<Index, Index> cell_slots(std::size_t c) const {
+    return {cell_start_[c], cell_start_[c + 1]};
+  }
   /// Cells in the grid.
   [[nodiscard]] std::size_t cell_count() const { return cell_start_.size() - 1; }
   /// Cells along axis d.

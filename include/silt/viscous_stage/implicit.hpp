@@ -99,8 +99,20 @@ struct Implicit {
     const auto& kind = particles.template get<field::ParticleKind>();
     const auto n = static_cast<std::int64_t>(particles.size());
     workspace.predicted = v;
+    // With a distributed decomposition: the halo's copies of v*, rho, ... from their owners
+    // before the matrix reads them, and the solve's rows and sums (the CG's `rows`).
+    const auto rows = [&] {
+      if constexpr (System::distributed)
+        return system.decomposition().linear_rows(system.neighbours().cells());
+      else
+        return linear::AllRows{};
+    }();
     for (int pass = 0; pass <= picard_iterations; ++pass) {
-      if (pass > 0) system.evaluate_gradients();  // eta from the solved velocity
+      system.update_halo();
+      if (pass > 0) {  // eta from the solved velocity
+        system.evaluate_gradients();
+        system.update_halo();
+      }
       assemble(system, workspace, dt);
       // Warm start: the last solve's viscous acceleration.
       parallel::for_each(n, [&](std::int64_t i) {
@@ -117,7 +129,7 @@ struct Implicit {
           },
           std::span<const Scalar>(workspace.matrix.diagonal),
           std::span<const Vec<Dim, Scalar>>(workspace.rhs), std::span<Vec<Dim, Scalar>>(v),
-          tolerance, max_iterations, workspace.work);
+          tolerance, max_iterations, workspace.work, rows);
       // Boundary particles keep their prescribed velocity.
       parallel::for_each(n, [&](std::int64_t i) {
         if (kind[i] != field::Kind::fluid) v[i] = workspace.predicted[i];

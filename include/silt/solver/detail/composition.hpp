@@ -208,13 +208,11 @@ struct Composition {
                 "silt::Solver: the decomposition policy does not satisfy "
                 "silt::DecompositionPolicy (see silt/decomposition/concept.hpp)");
   // What a halo exchange before each pass cannot give yet: an effective-pressure model that
-  // does not say it distributes (the Darcy solve) and the implicit solve reach beyond a
-  // rank's neighbours.
-  static_assert(!decomposition::distributed ||
-                    ((!effective_pressure::enabled ||
-                      distributes_v<effective_pressure>)&&!viscous_stage::implicit),
+  // does not say it distributes (the Darcy solve reaches beyond a rank's neighbours).
+  static_assert(!decomposition::distributed || !effective_pressure::enabled ||
+                    distributes_v<effective_pressure>,
                 "silt::Solver: a distributed decomposition does not yet support this "
-                "effective-pressure model or an implicit viscous stage");
+                "effective-pressure model");
 };
 
 }  // namespace silt::detail
