@@ -9,8 +9,10 @@ foreach(dir IN LISTS silt_example_dirs)
     silt_project_options(${name})
   endif()
 endforeach()
-# With SILT_WITH_MPI, the water examples run on distributed::Mpi (mpirun -np N <example> ...;
-# common/processes.hpp).
+# With SILT_WITH_MPI, these examples run on distributed::Mpi (mpirun -np N <example> ...;
+# common/processes.hpp). movable_bed_dam_break can too (add it here), but on one process its
+# distributed composition costs 10% more (the implicit solve's sums per cell; docs/scaling.md),
+# and it is the main job.
 if(SILT_WITH_MPI)
   foreach(name IN ITEMS dam_break_3d water_dam_break)
     target_link_libraries(${name} PRIVATE silt::distributed)

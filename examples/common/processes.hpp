@@ -5,7 +5,10 @@
 /// Without SILT_WITH_MPI both are the single-process ones.
 #pragma once
 
+#include <cmath>
+#include <limits>
 #include <silt/solver/solver.hpp>
+#include <vector>
 
 #ifdef SILT_WITH_MPI
 #include <silt/distributed/mpi.hpp>
@@ -42,5 +45,17 @@ class Processes {
   distributed::Session session_;
 #endif
 };
+
+/// Each entry of `values` the largest over the processes of `group` (a solver's
+/// decomposition), NaN (nothing there) counting as less than any number.
+template <class Group>
+void max_over_processes(std::vector<double>& values, const Group& group) {
+  constexpr double none = -std::numeric_limits<double>::infinity();
+  for (double& value : values)
+    if (std::isnan(value)) value = none;
+  group.max_each(values);
+  for (double& value : values)
+    if (value == none) value = std::numeric_limits<double>::quiet_NaN();
+}
 
 }  // namespace silt::examples

@@ -10,6 +10,8 @@
 // with it; bed = top of the sand, free_surface = top of the water, m above the flume floor,
 // empty where the phase is absent. front.csv holds the water front every 0.005 s.
 // Score a profile with score_profiles (examples/score_profiles).
+// Built with SILT_WITH_MPI it runs under `mpirun -np N movable_bed_dam_break ...`
+// (distributed::Mpi); the profiles, the front and the masses are combined over the processes.
 //
 // Measured (one thread on a shared 2-core machine, default flags but --frames-every 0; CPU
 // seconds, the wall time was 3x that under the load of other jobs):
@@ -47,9 +49,14 @@ constexpr double case_profile_times[] = {0.0, 0.25, 0.5, 0.75, 1.0};
 /// Runs the dam break with effective-pressure model EffectivePressure and viscous stage Stage;
 /// writes every output.
 template <class EffectivePressure, class Stage>
-int simulate(const MovableBedDamBreak& setup, const silt::app::RunOptions& options,
+int simulate(const MovableBedDamBreak& setup, silt::app::RunOptions options,
              const std::string& model, silt::app::ProfileRecorder& profiles) {
-  auto solver = setup.make_solver<EffectivePressure, Stage>();
+  using Solver =
+      silt::examples::on_processes_t<MovableBedDamBreak::SolverWith<EffectivePressure, Stage>>;
+  auto solver = setup.make_solver<EffectivePressure, Stage, Solver>();
+  solver.adopt();  // each process keeps its box's particles before anything is summed
+  const bool first_process = solver.decomposition().rank() == 0;
+  if (!first_process) options.quiet = true;  // one process reports
   const double initial_mass = setup.fluid_mass(solver);
   const double initial_sediment = setup.sediment_mass(solver);
   silt::app::SeriesRecorder front_csv("front.csv", {"front_m"}, silt::app::front_interval);
@@ -62,8 +69,10 @@ int simulate(const MovableBedDamBreak& setup, const silt::app::RunOptions& optio
   });
   const double front = setup.front(solver);
 
-  front_csv.write(options.out);
-  profiles.write(options.out);
+  if (first_process) {
+    front_csv.write(options.out);
+    profiles.write(options.out);
+  }
   const auto bed = setup.bed_profile(solver);
   double lowest_bed = setup.bed_thickness;
   for (std::size_t k = 0; k < bed.stations.count; ++k)
@@ -82,7 +91,7 @@ int simulate(const MovableBedDamBreak& setup, const silt::app::RunOptions& optio
       .set("final_front_m", front)
       .set("ritter_front_m", setup.ritter_front(solver.time()))
       .set("lowest_bed_m", lowest_bed);
-  silt::app::write_summary(options, json);
+  if (first_process) silt::app::write_summary(options, json);
   silt::app::print_outputs(options, report, {"front.csv", "profiles.csv"});
   if (front > setup.flume_length - 2 * setup.dx)
     std::cerr << "movable_bed_dam_break: warning: the water reached the end of the flume\n";
@@ -92,6 +101,7 @@ int simulate(const MovableBedDamBreak& setup, const silt::app::RunOptions& optio
 }  // namespace
 
 int main(int argc, char** argv) {
+  const silt::examples::Processes processes(argc, argv);
   return silt::app::guarded_main("movable_bed_dam_break", [&] {
     MovableBedDamBreak setup;
     silt::app::RunOptions defaults;

@@ -18,6 +18,7 @@
 #include <string_view>
 #include <utility>
 
+#include "../common/processes.hpp"
 #include "../common/spacing.hpp"
 
 namespace silt::examples {
@@ -183,14 +184,14 @@ struct MovableBedDamBreak {
   }
 
   /// A solver with effective-pressure model EffectivePressure and viscous stage Stage, at rest
-  /// at t = 0.
-  template <class EffectivePressure, class Stage = viscous_stage::Implicit>
-  [[nodiscard]] SolverWith<EffectivePressure, Stage> make_solver() const {
+  /// at t = 0; `S` may add policies (a decomposition: examples/common/processes.hpp).
+  template <class EffectivePressure, class Stage = viscous_stage::Implicit,
+            class S = SolverWith<EffectivePressure, Stage>>
+  [[nodiscard]] S make_solver() const {
     SolverConfig<2> config;
     config.particle_spacing = dx;
     config.smoothing_ratio = smoothing_ratio;
-    SolverWith<EffectivePressure, Stage> solver(config, scene(), phases(),
-                                                viscous_stage::settings<Stage>(implicit));
+    S solver(config, scene(), phases(), viscous_stage::settings<Stage>(implicit));
     solver.initialise_at_rest();
     return solver;
   }
@@ -215,8 +216,11 @@ struct MovableBedDamBreak {
   /// Top of phase `which` at each station (NaN where absent), m above the flume floor.
   template <class Solver>
   [[nodiscard]] analysis::Profile top_of(const Solver& solver, std::uint8_t which) const {
-    return analysis::top_profile(solver.particles().template get<field::Position>(),
-                                 phase_of(solver, which), stations(), dx, 0.75 * dx);
+    analysis::Profile profile =
+        analysis::top_profile(solver.particles().template get<field::Position>(),
+                              phase_of(solver, which), stations(), dx, 0.75 * dx);
+    max_over_processes(profile.height, solver.decomposition());
+    return profile;
   }
   /// The bed: top of the sediment, m above the floor.
   template <class Solver>
@@ -235,8 +239,9 @@ struct MovableBedDamBreak {
   [[nodiscard]] double front(const Solver& solver) const {
     const auto tip = analysis::front(solver.particles().template get<field::Position>(),
                                      phase_of(solver, phase::water), dx);
-    if (!tip) throw std::logic_error("movable_bed_dam_break: no water left");
-    return *tip;
+    const double front = solver.decomposition().max(tip ? *tip : -1e300);  // over the processes
+    if (front == -1e300) throw std::logic_error("movable_bed_dam_break: no water left");
+    return front;
   }
 
   /// Mass of the fluid particles of both phases, kg per metre of flume width.
@@ -244,21 +249,22 @@ struct MovableBedDamBreak {
   [[nodiscard]] static double fluid_mass(const Solver& solver) {
     const auto& p = solver.particles();
     const auto& kind = p.template get<field::ParticleKind>();
-    return analysis::total_mass(p.template get<field::Mass>(),
-                                [&kind](std::size_t i) { return kind[i] == field::Kind::fluid; });
+    return solver.decomposition().sum(
+        analysis::total_mass(p.template get<field::Mass>(),
+                             [&kind](std::size_t i) { return kind[i] == field::Kind::fluid; }));
   }
   /// Mass of the sediment, kg per metre of flume width.
   template <class Solver>
   [[nodiscard]] static double sediment_mass(const Solver& solver) {
-    return analysis::total_mass(solver.particles().template get<field::Mass>(),
-                                phase_of(solver, phase::sediment));
+    return solver.decomposition().sum(analysis::total_mass(
+        solver.particles().template get<field::Mass>(), phase_of(solver, phase::sediment)));
   }
   /// Kinetic energy of the fluid of phase `which`, J per metre of flume width.
   template <class Solver>
   [[nodiscard]] static double kinetic_energy(const Solver& solver, std::uint8_t which) {
     const auto& p = solver.particles();
-    return analysis::kinetic_energy(p.template get<field::Mass>(),
-                                    p.template get<field::Velocity>(), phase_of(solver, which));
+    return solver.decomposition().sum(analysis::kinetic_energy(
+        p.template get<field::Mass>(), p.template get<field::Velocity>(), phase_of(solver, which)));
   }
 };
 

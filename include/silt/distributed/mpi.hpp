@@ -7,6 +7,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
@@ -186,14 +187,19 @@ class Mpi {
     [[nodiscard]] Sums sum(std::int64_t /*n*/, std::vector<Sums>& partial, const Body& body) const {
       partial.assign(grid_.cell_count(), Sums::Zero());
       const auto& cells = mpi_.owned_cells_;
-      parallel::for_each(static_cast<std::int64_t>(cells.size()), [&](std::int64_t k) {
-        const std::size_t c = cells[static_cast<std::size_t>(k)];
-        const auto [first, last] = grid_.cell_slots(c);
-        Sums sums = Sums::Zero();
-        body(std::int64_t{first}, std::int64_t{last}, sums);
-        partial[c] = sums;
+      // Threads take runs of cells (a cell's sum does not depend on which thread forms it).
+      constexpr std::size_t run = 64;
+      const auto runs = static_cast<std::int64_t>((cells.size() + run - 1) / run);
+      parallel::for_each(runs, [&](std::int64_t k) {
+        const std::size_t end = std::min(cells.size(), (static_cast<std::size_t>(k) + 1) * run);
+        for (std::size_t m = static_cast<std::size_t>(k) * run; m < end; ++m) {
+          const auto [first, last] = grid_.cell_slots(cells[m]);
+          Sums sums = Sums::Zero();
+          if (first < last) body(std::int64_t{first}, std::int64_t{last}, sums);
+          partial[cells[m]] = sums;
+        }
       });
-      {
+      if (mpi_.size() > 1) {
         const Stopwatch wait(mpi_.waiting_);
         MPI_Allreduce(MPI_IN_PLACE, partial.data()->data(),
                       static_cast<int>(partial.size() * Sums::SizeAtCompileTime), MPI_DOUBLE,
