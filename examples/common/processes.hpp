@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <silt/app/command_line.hpp>
 #include <silt/solver/solver.hpp>
 #include <vector>
 
@@ -45,6 +46,15 @@ class Processes {
   distributed::Session session_;
 #endif
 };
+
+/// Whether this process writes the example's outputs and reports (the first, or the only
+/// one); every other process is made quiet.
+template <class S>
+[[nodiscard]] bool reporting_process(const S& solver, app::RunOptions& options) {
+  const bool first = solver.decomposition().rank() == 0;
+  if (!first) options.quiet = true;
+  return first;
+}
 
 /// Each entry of `values` the largest over the processes of `group` (a solver's
 /// decomposition), NaN (nothing there) counting as less than any number.

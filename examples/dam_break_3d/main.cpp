@@ -44,8 +44,7 @@ int main(int argc, char** argv) {
     setup.validate();  // before any output folder exists
     silt::app::set_thread_count(options.threads);
     auto solver = setup.make_solver<Solver>();
-    const bool first_process = solver.decomposition().rank() == 0;
-    if (!first_process) options.quiet = true;  // one process reports
+    const bool first_process = silt::examples::reporting_process(solver, options);
     const auto data = silt::examples::MarinData::load(SILT_DATA_DIR);
     if (!data && !options.quiet)
       std::cerr << "dam_break_3d: warning: no data under " << SILT_DATA_DIR

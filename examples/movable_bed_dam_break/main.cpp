@@ -55,8 +55,7 @@ int simulate(const MovableBedDamBreak& setup, silt::app::RunOptions options,
       silt::examples::on_processes_t<MovableBedDamBreak::SolverWith<EffectivePressure, Stage>>;
   auto solver = setup.make_solver<EffectivePressure, Stage, Solver>();
   solver.adopt();  // each process keeps its box's particles before anything is summed
-  const bool first_process = solver.decomposition().rank() == 0;
-  if (!first_process) options.quiet = true;  // one process reports
+  const bool first_process = silt::examples::reporting_process(solver, options);
   const double initial_mass = setup.fluid_mass(solver);
   const double initial_sediment = setup.sediment_mass(solver);
   silt::app::SeriesRecorder front_csv("front.csv", {"front_m"}, silt::app::front_interval);

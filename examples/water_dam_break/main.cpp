@@ -41,8 +41,7 @@ int main(int argc, char** argv) {
     silt::app::set_thread_count(options.threads);
 
     auto solver = setup.make_solver<Solver>();
-    const bool first_process = solver.decomposition().rank() == 0;
-    if (!first_process) options.quiet = true;  // one process reports
+    const bool first_process = silt::examples::reporting_process(solver, options);
     std::ostringstream front_csv;
     front_csv << "t,front_m\n";
     front_csv.precision(9);

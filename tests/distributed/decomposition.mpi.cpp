@@ -209,23 +209,16 @@ void bingham_collapse() {
           1e-12);
 }
 
-/// The movable bed of Spinewine (2005), two phases, effective pressure EffectivePressure (the
-/// Terzaghi column reaching across processes, or Fourtakas & Rogers per particle), densities
-/// at rest column by column, explicit viscosity (the implicit solve is not distributed yet).
-template <class EffectivePressure, class Stage = viscous_stage::Explicit>
-void movable_bed(const std::string& name, int steps, double plain_tolerance = 1e-12) {
-  examples::MovableBedDamBreak setup;
-  setup.dx = 0.025;
-  using Plain = examples::MovableBedDamBreak::SolverWith<EffectivePressure, Stage>;
-  using Shared =
-      silt::Solver<2, examples::MovableBedDamBreak::Phases, EffectivePressure,
-                   boundary::DynamicNoSlip, diffusion::DeltaSph, Stage, distributed::Mpi>;
+/// compare() on a sediment scene of the movable bed's materials at rest (initialise_at_rest),
+/// `stage` the viscous stage's policy object.
+template <class Shared, class Plain, class Stage>
+void compare_at_rest(const std::string& name, const examples::MovableBedDamBreak& setup,
+                     const Scene<2>& scene, const Stage& stage, int steps, double plain_tolerance) {
   const auto make = [&]<class S>(std::type_identity<S>, const auto&... extra) {
     SolverConfig<2> config;
     config.particle_spacing = setup.dx;
     config.smoothing_ratio = setup.smoothing_ratio;
-    S solver(config, setup.scene(), setup.phases(), viscous_stage::settings<Stage>(setup.implicit),
-             extra...);
+    S solver(config, scene, setup.phases(), stage, extra...);
     solver.initialise_at_rest();
     return solver;
   };
@@ -234,33 +227,40 @@ void movable_bed(const std::string& name, int steps, double plain_tolerance = 1e
           make(std::type_identity<Plain>{}), steps, plain_tolerance, false);
 }
 
+/// The sediment composition of the movable bed with EffectivePressure and Stage, distributed.
+template <class EffectivePressure, class Stage>
+using SharedBed =
+    silt::Solver<2, examples::MovableBedDamBreak::Phases, EffectivePressure,
+                 boundary::DynamicNoSlip, diffusion::DeltaSph, Stage, distributed::Mpi>;
+
+/// The movable bed of Spinewine (2005), two phases, effective pressure EffectivePressure (the
+/// Terzaghi column reaching across processes, or Fourtakas & Rogers per particle), densities
+/// at rest column by column, viscous stage Stage.
+template <class EffectivePressure, class Stage = viscous_stage::Explicit>
+void movable_bed(const std::string& name, int steps, double plain_tolerance = 1e-12) {
+  examples::MovableBedDamBreak setup;
+  setup.dx = 0.025;
+  compare_at_rest<SharedBed<EffectivePressure, Stage>,
+                  examples::MovableBedDamBreak::SolverWith<EffectivePressure, Stage>>(
+      name, setup, setup.scene(), viscous_stage::settings<Stage>(setup.implicit), steps,
+      plain_tolerance);
+}
+
 /// A sediment bed under water in a tank taller than wide, so that the boxes are cut across
 /// the columns: the Terzaghi column's surface must come from the process above.
 void tall_bed() {
   examples::MovableBedDamBreak setup;
   setup.dx = 0.025;
+  Scene<2> scene(setup.dx);
+  scene.add_fluid_block({{0, 0}, {0.2, 0.5}}, phase::sediment);
+  scene.add_fluid_block({{0, 0.5}, {0.2, 1.0}}, phase::water);
+  scene.add_tank({{0, 0}, {0.2, 1.2}}, setup.wall_layers());
   using EffectivePressure = effective_pressure::TerzaghiColumn;
-  using Plain =
-      examples::MovableBedDamBreak::SolverWith<EffectivePressure, viscous_stage::Explicit>;
-  using Shared = silt::Solver<2, examples::MovableBedDamBreak::Phases, EffectivePressure,
-                              boundary::DynamicNoSlip, diffusion::DeltaSph, viscous_stage::Explicit,
-                              distributed::Mpi>;
-  const auto make = [&]<class S>(std::type_identity<S>, const auto&... extra) {
-    Scene<2> scene(setup.dx);
-    scene.add_fluid_block({{0, 0}, {0.2, 0.5}}, phase::sediment);
-    scene.add_fluid_block({{0, 0.5}, {0.2, 1.0}}, phase::water);
-    scene.add_tank({{0, 0}, {0.2, 1.2}}, setup.wall_layers());
-    SolverConfig<2> config;
-    config.particle_spacing = setup.dx;
-    config.smoothing_ratio = setup.smoothing_ratio;
-    S solver(config, scene, setup.phases(), extra...);
-    solver.initialise_at_rest();
-    return solver;
-  };
-  auto shared = make(std::type_identity<Shared>{}, distributed::Mpi(MPI_COMM_WORLD));
-  compare("sediment under water in a tall tank (Terzaghi column across processes)", shared,
-          make(std::type_identity<Shared>{}, distributed::Mpi(MPI_COMM_SELF)),
-          make(std::type_identity<Plain>{}), 200, 1e-12, false);
+  using Stage = viscous_stage::Explicit;
+  compare_at_rest<SharedBed<EffectivePressure, Stage>,
+                  examples::MovableBedDamBreak::SolverWith<EffectivePressure, Stage>>(
+      "sediment under water in a tall tank (Terzaghi column across processes)", setup, scene,
+      Stage{}, 200, 1e-12);
 }
 
 /// Water filling a periodic box, every particle at one velocity U, no gravity: the pressure
