@@ -10,11 +10,10 @@ foreach(dir IN LISTS silt_example_dirs)
   endif()
 endforeach()
 # With SILT_WITH_MPI, these examples run on distributed::Mpi (mpirun -np N <example> ...;
-# common/processes.hpp). movable_bed_dam_break can too (add it here), but on one process its
-# distributed composition costs 10% more (the implicit solve's sums per cell; docs/scaling.md),
-# and it is the main job.
+# common/processes.hpp).
 if(SILT_WITH_MPI)
-  foreach(name IN ITEMS dam_break_3d water_dam_break)
+  foreach(name IN ITEMS dam_break_3d water_dam_break movable_bed_dam_break granular_collapse
+                        submerged_collapse)
     target_link_libraries(${name} PRIVATE silt::distributed)
     target_compile_definitions(${name} PRIVATE SILT_WITH_MPI=1)
   endforeach()
@@ -150,8 +149,8 @@ if(SILT_BUILD_TESTS)
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dam_break_3d> -DMODE=bad_flag
         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/rejected_dam_break_3d "-DARGS=${bad}" -P ${check})
   endforeach()
-  # dam_break_3d under mpirun (SILT_WITH_MPI): outputs of 2 processes (.pvtu frames); the same
-  # state on 1 and 2 processes; a restart on 3 processes from a checkpoint of 2.
+  # Under mpirun (SILT_WITH_MPI): dam_break_3d's outputs of 2 processes (.pvtu frames) and a
+  # restart on 3 processes from a checkpoint of 2; every MPI example's state on 1 and N.
   if(SILT_WITH_MPI)
     set(mpi_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1")
     set(mpirun ${MPIEXEC_EXECUTABLE} ${MPIEXEC_NUMPROC_FLAG})
@@ -162,27 +161,38 @@ if(SILT_BUILD_TESTS)
         "-DARGS=--dx;0.04;--t-end;0.01;--frames-every;0.005;--threads;1"
         "-DKEYS=${silt_summary_keys};processes;state_hash"
         "-DFILES=gauges.csv;frames.pvd;frames/frame_000000.pvtu;frames/frame_000000_1.vtu" -P ${check})
-    add_test(NAME example.dam_break_3d.mpirun_same_state_on_1_and_2_processes
-      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dam_break_3d> -DMODE=same_state
-        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpirun_same_dam_break_3d
-        "-DLAUNCH=${mpirun};2;--oversubscribe" "-DLAUNCH_B=${mpirun};1"
-        "-DARGS=--dx;0.04;--t-end;0.03;--frames-every;0;--threads;1" -P ${check})
     add_test(NAME example.dam_break_3d.mpirun_restart_on_3_processes_from_2
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:dam_break_3d> -DMODE=restart
         -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpirun_restart_dam_break_3d -DCHECKPOINT_EVERY=0.01
         "-DLAUNCH=${mpirun};2;--oversubscribe" "-DRESUME_LAUNCH=${mpirun};3;--oversubscribe"
         "-DARGS=--dx;0.04;--t-end;0.03;--frames-every;0;--threads;1" -P ${check})
-    add_test(NAME example.water_dam_break.mpirun_same_state_on_1_and_3_processes
-      COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:water_dam_break> -DMODE=same_state
-        -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpirun_same_water_dam_break
-        "-DLAUNCH=${mpirun};3;--oversubscribe" "-DLAUNCH_B=${mpirun};1"
-        "-DARGS=--dx;0.02;--t-end;0.05;--frames-every;0;--threads;1" -P ${check})
-    set_tests_properties(example.water_dam_break.mpirun_same_state_on_1_and_3_processes
-      PROPERTIES ENVIRONMENT "${mpi_env}" PROCESSORS 2 LABELS distributed)
     set_tests_properties(example.dam_break_3d.mpirun_smoke
-      example.dam_break_3d.mpirun_same_state_on_1_and_2_processes
       example.dam_break_3d.mpirun_restart_on_3_processes_from_2
       PROPERTIES ENVIRONMENT "${mpi_env}" PROCESSORS 2 LABELS distributed)
+    # The same state_hash and steps, and the same files where listed, on 1 and N processes:
+    # "example|N|files (comma-separated, or -)|argument|argument...". Files of sums over the
+    # processes (gauges.csv, pore_pressure.csv) are added in another order, so they are not
+    # compared; maxima (fronts, profiles) are.
+    foreach(case
+        "dam_break_3d|2|-|--dx|0.04|--t-end|0.03|--frames-every|0|--threads|1"
+        "water_dam_break|3|front.csv|--dx|0.02|--t-end|0.05|--frames-every|0|--threads|1"
+        "movable_bed_dam_break|3|front.csv,profiles.csv|--dx|0.025|--t-end|0.2|--profile-times|0.1|--frames-every|0|--threads|1"
+        "granular_collapse|3|front.csv,profiles.csv|--dx|0.00265|--t-end|0.1|--profile-times|0.05|--frames-every|0|--threads|1"
+        "submerged_collapse|3|front.csv,profiles.csv|--dx|0.006|--t-end|0.03|--profile-times|0.01|--frames-every|0|--pore-pressure|darcy|--threads|1")
+      silt_split_case("${case}")
+      set(same_files "")
+      if(NOT case_third STREQUAL "-")
+        string(REPLACE "," ";" same_files "${case_third}")
+      endif()
+      set(name example.${case_first}.mpirun_same_state_on_1_and_${case_second}_processes)
+      add_test(NAME ${name}
+        COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:${case_first}> -DMODE=same_state
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/mpirun_same_${case_first}
+          "-DLAUNCH=${mpirun};${case_second};--oversubscribe" "-DLAUNCH_B=${mpirun};1"
+          "-DARGS=${case_args}" "-DSAME_FILES=${same_files}" -P ${check})
+      set_tests_properties(${name} PROPERTIES ENVIRONMENT "${mpi_env}" PROCESSORS 2
+        LABELS distributed)
+    endforeach()
   endif()
   # granular_collapse: outputs at a coarse resolution, and command-line rejections.
   add_test(NAME example.granular_collapse.smoke

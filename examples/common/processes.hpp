@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <silt/app/command_line.hpp>
 #include <silt/solver/solver.hpp>
 #include <vector>
@@ -66,6 +67,16 @@ void max_over_processes(std::vector<double>& values, const Group& group) {
   group.max_each(values);
   for (double& value : values)
     if (value == none) value = std::numeric_limits<double>::quiet_NaN();
+}
+
+/// The largest `value` over the processes of `group`; nullopt where no process has one.
+template <class Group>
+[[nodiscard]] std::optional<double> max_over_processes(std::optional<double> value,
+                                                       const Group& group) {
+  constexpr double none = -std::numeric_limits<double>::infinity();
+  const double largest = group.max(value.value_or(none));
+  if (largest == none) return std::nullopt;
+  return largest;
 }
 
 }  // namespace silt::examples

@@ -20,6 +20,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "../common/processes.hpp"
 #include "../common/spacing.hpp"
 
 namespace silt::examples {
@@ -192,9 +193,10 @@ struct GranularCollapse {
     return out;
   }
 
-  /// The collapse at t = 0: hydrostatic column behind the gate.
-  template <class Stage = viscous_stage::Implicit>
-  [[nodiscard]] SolverWith<Stage> make_solver() const {
+  /// The collapse at t = 0: hydrostatic column behind the gate; S with `extra` policies (a
+  /// decomposition) where given.
+  template <class Stage = viscous_stage::Implicit, class S = SolverWith<Stage>, class... Extra>
+  [[nodiscard]] S make_solver(const Extra&... extra) const {
     const Layout built = layout();
     SolverConfig<2> config;
     config.particle_spacing = dx;
@@ -204,8 +206,8 @@ struct GranularCollapse {
     tait.speed_of_sound = sound_speed_factor * std::sqrt(2 * g * column_height());
     if (built.gate_count != gate_count())
       throw std::logic_error("granular_collapse: gate_count() disagrees with the scene");
-    SolverWith<Stage> solver(config, built.scene, tait, Viscosity{rheology()},
-                             diffusion::DeltaSph{}, viscous_stage::settings<Stage>(implicit));
+    S solver(config, built.scene, tait, Viscosity{rheology()}, diffusion::DeltaSph{},
+             viscous_stage::settings<Stage>(implicit), extra...);
     solver.initialise_hydrostatic(column_height());
     // Hydrostatic density belongs to the column and the walls that hold it; the bed and the
     // wall downstream of the gate carry no grains yet and start at rest density.
@@ -240,6 +242,7 @@ struct GranularCollapse {
   /// Stops the gate once its lowest particle is a support radius above the column top, out of
   /// reach of every grain; returns whether the gate is at rest. Grains do not rise above h0 in
   /// this collapse; a grain that did would be reported by the test's deposit-height check.
+  /// Over the processes: every process returns the same.
   bool park_gate(auto& solver) const {
     auto& p = solver.particles();
     const auto& x = p.template get<field::Position>();
@@ -252,6 +255,8 @@ struct GranularCollapse {
       lowest = std::min(lowest, static_cast<double>(x[i][1]));
       moving = moving || v[i].squaredNorm() > 0;
     }
+    lowest = solver.decomposition().min(lowest);
+    moving = solver.decomposition().max(moving ? 1 : 0) != 0;
     if (!moving) return true;
     if (lowest < column_height() + support_radius()) return false;
     for (std::size_t i = 0; i < p.size(); ++i)
@@ -261,8 +266,9 @@ struct GranularCollapse {
 
   /// The leading edge of the grains, m from the left wall (rightmost grain + dx/2: l0 at t = 0).
   [[nodiscard]] double front(const auto& solver) const {
-    const auto tip =
-        analysis::front(solver.particles().template get<field::Position>(), grains(solver), dx);
+    const auto tip = max_over_processes(
+        analysis::front(solver.particles().template get<field::Position>(), grains(solver), dx),
+        solver.decomposition());
     if (!tip) throw std::logic_error("granular_collapse: no grains left");
     return *tip;
   }
@@ -274,20 +280,24 @@ struct GranularCollapse {
 
   /// Top of the grains at each station (NaN where there are none), m above the bed.
   [[nodiscard]] analysis::Profile bed_profile(const auto& solver) const {
-    return analysis::top_profile(solver.particles().template get<field::Position>(), grains(solver),
-                                 stations(), dx, 0.75 * dx);
+    analysis::Profile profile =
+        analysis::top_profile(solver.particles().template get<field::Position>(), grains(solver),
+                              stations(), dx, 0.75 * dx);
+    max_over_processes(profile.height, solver.decomposition());
+    return profile;
   }
 
   /// Kinetic energy of the grains, J per metre of flume width.
   [[nodiscard]] static double kinetic_energy(const auto& solver) {
     const auto& p = solver.particles();
-    return analysis::kinetic_energy(p.template get<field::Mass>(),
-                                    p.template get<field::Velocity>(), grains(solver));
+    return solver.decomposition().sum(analysis::kinetic_energy(
+        p.template get<field::Mass>(), p.template get<field::Velocity>(), grains(solver)));
   }
 
   /// Mass of the grains, kg per metre of flume width.
   [[nodiscard]] static double grain_mass(const auto& solver) {
-    return analysis::total_mass(solver.particles().template get<field::Mass>(), grains(solver));
+    return solver.decomposition().sum(
+        analysis::total_mass(solver.particles().template get<field::Mass>(), grains(solver)));
   }
 };
 

@@ -9,7 +9,8 @@
 // (scripts/validation.sh). The default dx = l0/50 puts the default column exactly on the
 // lattice (50 x 30 particles).
 // Profiles are written at 0, t*, 2t*, ... (t* = sqrt(h0/g)), at --profile-times and at the
-// final time, each at the first step at or after the time and labelled with it.
+// final time, each at the first step at or after the time and labelled with it. Built with
+// SILT_WITH_MPI it runs under `mpirun -np N granular_collapse ...` (distributed::Mpi).
 #include <cmath>
 #include <iostream>
 #include <limits>
@@ -19,9 +20,11 @@
 #include <string>
 #include <vector>
 
+#include "../common/processes.hpp"
 #include "granular_collapse.hpp"
 
 int main(int argc, char** argv) {
+  const silt::examples::Processes processes(argc, argv);
   return silt::app::guarded_main("granular_collapse", [&] {
     silt::examples::GranularCollapse setup;
     silt::app::RunOptions defaults;
@@ -82,6 +85,8 @@ int main(int argc, char** argv) {
     silt::app::ProfileRecorder profiles(case_times, extra_times, options.t_end);
 
     const auto simulate = [&](auto solver) {
+      solver.adopt();  // each process keeps its box's particles before anything is summed
+      const bool first_process = silt::examples::reporting_process(solver, options);
       const double initial_mass = setup.grain_mass(solver);
       // The lattice column is l0 and h0 rounded to whole spacings: measure from what was built.
       const double initial_front = setup.front(solver);
@@ -101,8 +106,10 @@ int main(int argc, char** argv) {
       const auto final_bed = setup.bed_profile(solver);
       profiles.add(solver.time(), final_bed);
 
-      front_csv.write(options.out);
-      profiles.write(options.out);
+      if (first_process) {
+        front_csv.write(options.out);
+        profiles.write(options.out);
+      }
       const double final_mass = setup.grain_mass(solver);
       auto json = silt::app::summary("granular_collapse", solver, options, report);
       const auto stop = rest.stop_time();
@@ -122,13 +129,16 @@ int main(int argc, char** argv) {
           .set("stop_time_s", stop ? *stop : std::numeric_limits<double>::quiet_NaN())
           .set("peak_kinetic_energy_j_per_m", rest.peak())
           .set("mass_change", final_mass / initial_mass - 1);
-      silt::app::write_summary(options, json);
+      if (first_process) silt::app::write_summary(options, json);
       silt::app::print_outputs(options, report, {"front.csv", "profiles.csv"});
-      if (front > setup.flume_length() - 2 * setup.dx)
+      if (first_process && front > setup.flume_length() - 2 * setup.dx)
         std::cerr << "granular_collapse: warning: the grains reached the end of the flume\n";
       return 0;
     };
-    return silt::app::with_viscous_stage(
-        stage, [&]<class Stage>(Stage) { return simulate(setup.make_solver<Stage>()); });
+    return silt::app::with_viscous_stage(stage, [&]<class Stage>(Stage) {
+      using Solver =
+          silt::examples::on_processes_t<silt::examples::GranularCollapse::SolverWith<Stage>>;
+      return simulate(setup.make_solver<Stage, Solver>());
+    });
   });
 }

@@ -239,9 +239,9 @@ struct MovableBedDamBreak {
   [[nodiscard]] double front(const Solver& solver) const {
     const auto tip = analysis::front(solver.particles().template get<field::Position>(),
                                      phase_of(solver, phase::water), dx);
-    const double front = solver.decomposition().max(tip ? *tip : -1e300);  // over the processes
-    if (front == -1e300) throw std::logic_error("movable_bed_dam_break: no water left");
-    return front;
+    const auto front = max_over_processes(tip, solver.decomposition());
+    if (!front) throw std::logic_error("movable_bed_dam_break: no water left");
+    return *front;
   }
 
   /// Mass of the fluid particles of both phases, kg per metre of flume width.

@@ -12,7 +12,8 @@
 // SubmergedCollapse::BasePressure) and summary.json, with the comparison against the loose-case
 // data (R_x of the paper's Eq. 35 at each profile time, the relative front error at the data times,
 // the excess pore pressure at the base: p_e for the Darcy model, P_lith - P_t for the drained one),
-// under --out. Measured results, resolutions and run times: docs/validation.md.
+// under --out. Measured results, resolutions and run times: docs/validation.md. Built with
+// SILT_WITH_MPI it runs under `mpirun -np N submerged_collapse ...` (distributed::Mpi).
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -23,6 +24,7 @@
 #include <string>
 #include <vector>
 
+#include "../common/processes.hpp"
 #include "submerged_collapse.hpp"
 
 namespace {
@@ -40,11 +42,15 @@ std::string timed_key(const std::string& prefix, double t) {
 constexpr double pressure_interval = 0.01;
 
 template <class Rheology, class EffectivePressure, class Stage>
-int simulate(const SubmergedCollapse& setup, const silt::app::RunOptions& options,
+int simulate(const SubmergedCollapse& setup, silt::app::RunOptions options,
              silt::app::ProfileRecorder& profiles, const std::string& model_name,
              const std::string& pore_model, const std::string& packing,
              const std::optional<RondonData>& data) {
-  auto solver = setup.template make_solver<Rheology, EffectivePressure, Stage>();
+  using Solver = silt::examples::on_processes_t<
+      SubmergedCollapse::SolverWith<Rheology, EffectivePressure, Stage>>;
+  auto solver = setup.template make_solver<Rheology, EffectivePressure, Stage, Solver>();
+  solver.adopt();  // each process keeps its box's particles before anything is summed
+  const bool first_process = silt::examples::reporting_process(solver, options);
   const double initial_grain_mass = setup.grain_mass(solver);
   const double initial_fluid_mass = setup.fluid_mass(solver);
   const double initial_grain_volume = setup.grain_volume(solver);
@@ -90,9 +96,11 @@ int simulate(const SubmergedCollapse& setup, const silt::app::RunOptions& option
   const auto last_profile = profiles.last_time();
   if (!last_profile || solver.time() - *last_profile > static_cast<double>(solver.last_time_step()))
     profiles.add(solver.time(), setup.free_surface_profile(solver), final_bed);
-  front_csv.write(options.out);
-  profiles.write(options.out);
-  pressure_csv.write(options.out);
+  if (first_process) {
+    front_csv.write(options.out);
+    profiles.write(options.out);
+    pressure_csv.write(options.out);
+  }
 
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto json = silt::app::summary("submerged_collapse", solver, options, report);
@@ -168,9 +176,9 @@ int simulate(const SubmergedCollapse& setup, const silt::app::RunOptions& option
       .set(
           "excess_pressure_max_pa",
           excess.value.empty() ? nan : *std::max_element(excess.value.begin(), excess.value.end()));
-  silt::app::write_summary(options, json);
+  if (first_process) silt::app::write_summary(options, json);
   silt::app::print_outputs(options, report, {"front.csv", "profiles.csv", "pore_pressure.csv"});
-  if (!data && packing == "loose")
+  if (first_process && !data && packing == "loose")
     std::cerr << "submerged_collapse: warning: no data under " << SILT_DATA_DIR
               << "/rondon2011: no comparison in summary.json\n";
   return 0;
@@ -179,6 +187,7 @@ int simulate(const SubmergedCollapse& setup, const silt::app::RunOptions& option
 }  // namespace
 
 int main(int argc, char** argv) {
+  const silt::examples::Processes processes(argc, argv);
   return silt::app::guarded_main("submerged_collapse", [&] {
     SubmergedCollapse setup;
     silt::app::RunOptions defaults;

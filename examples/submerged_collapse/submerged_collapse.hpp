@@ -25,6 +25,7 @@
 #include <utility>
 #include <vector>
 
+#include "../common/processes.hpp"
 #include "../common/spacing.hpp"
 
 namespace silt::examples {
@@ -212,15 +213,16 @@ struct SubmergedCollapse {
     return model;
   }
 
-  /// The solver at rest in layered hydrostatic equilibrium, ready to release the column.
-  template <class Rheology, class EffectivePressure, class Stage = viscous_stage::Explicit>
-  [[nodiscard]] SolverWith<Rheology, EffectivePressure, Stage> make_solver() const {
+  /// The solver at rest in layered hydrostatic equilibrium, ready to release the column; S
+  /// with `extra` policies (a decomposition) where given.
+  template <class Rheology, class EffectivePressure, class Stage = viscous_stage::Explicit,
+            class S = SolverWith<Rheology, EffectivePressure, Stage>, class... Extra>
+  [[nodiscard]] S make_solver(const Extra&... extra) const {
     SolverConfig<2> config;
     config.particle_spacing = dx;
     config.smoothing_ratio = smoothing_ratio;
-    SolverWith<Rheology, EffectivePressure, Stage> solver(config, scene(), phases<Rheology>(),
-                                                          effective_pressure<EffectivePressure>(),
-                                                          viscous_stage::settings<Stage>(implicit));
+    S solver(config, scene(), phases<Rheology>(), effective_pressure<EffectivePressure>(),
+             viscous_stage::settings<Stage>(implicit), extra...);
     solver.initialise_at_rest();
     return solver;
   }
@@ -247,18 +249,24 @@ struct SubmergedCollapse {
     return analysis::Stations::cell_centres(0.0, tank_length, dx);
   }
 
-  /// Top of the grains at each station (NaN where there are none), m above the bed.
+  /// Top of the particles `which` selects at each station (NaN where there are none), m above
+  /// the bed, over the processes.
+  template <class S, class Which>
+  [[nodiscard]] analysis::Profile top_of(const S& solver, const Which& which) const {
+    analysis::Profile profile = analysis::top_profile(
+        solver.particles().template get<field::Position>(), which, stations(), dx, 0.75 * dx);
+    max_over_processes(profile.height, solver.decomposition());
+    return profile;
+  }
+  /// Top of the grains at each station, m above the bed.
   template <class S>
   [[nodiscard]] analysis::Profile bed_profile(const S& solver) const {
-    return analysis::top_profile(solver.particles().template get<field::Position>(), grains(solver),
-                                 stations(), dx, 0.75 * dx);
+    return top_of(solver, grains(solver));
   }
-
   /// Top of the fluid (either phase) at each station, m above the bed.
   template <class S>
   [[nodiscard]] analysis::Profile free_surface_profile(const S& solver) const {
-    return analysis::top_profile(solver.particles().template get<field::Position>(),
-                                 any_fluid(solver), stations(), dx, 0.75 * dx);
+    return top_of(solver, any_fluid(solver));
   }
 
   /// The leading edge of the granular deposit, m from the left wall: the right face (station +
@@ -275,8 +283,9 @@ struct SubmergedCollapse {
   /// The rightmost grain + dx/2, m: includes grains in suspension ahead of the deposit.
   template <class S>
   [[nodiscard]] double tip(const S& solver) const {
-    const auto x =
-        analysis::front(solver.particles().template get<field::Position>(), grains(solver), dx);
+    const auto x = max_over_processes(
+        analysis::front(solver.particles().template get<field::Position>(), grains(solver), dx),
+        solver.decomposition());
     if (!x) throw std::logic_error("submerged_collapse: no grains left");
     return *x;
   }
@@ -360,14 +369,16 @@ struct SubmergedCollapse {
       }
       ++count;
     }
+    std::vector<double> sums = {total, lithostatic, darcy, phi, static_cast<double>(count)};
+    solver.decomposition().sum_each(sums);  // over the processes
     BasePressure out;
-    out.count = count;
-    if (count > 0) {
-      out.total = total / static_cast<double>(count);
-      out.lithostatic = lithostatic / static_cast<double>(count);
+    out.count = static_cast<std::size_t>(sums[4]);
+    if (out.count > 0) {
+      out.total = sums[0] / sums[4];
+      out.lithostatic = sums[1] / sums[4];
       if constexpr (dilatant) {
-        out.darcy_excess = darcy / static_cast<double>(count);
-        out.solid_fraction = phi / static_cast<double>(count);
+        out.darcy_excess = sums[2] / sums[4];
+        out.solid_fraction = sums[3] / sums[4];
       }
     }
     return out;
@@ -376,13 +387,15 @@ struct SubmergedCollapse {
   /// Mass of the grains, kg per metre of tank width.
   template <class S>
   [[nodiscard]] static double grain_mass(const S& solver) {
-    return analysis::total_mass(solver.particles().template get<field::Mass>(), grains(solver));
+    return solver.decomposition().sum(
+        analysis::total_mass(solver.particles().template get<field::Mass>(), grains(solver)));
   }
 
   /// Mass of all fluid particles (both phases), kg per metre of tank width.
   template <class S>
   [[nodiscard]] static double fluid_mass(const S& solver) {
-    return analysis::total_mass(solver.particles().template get<field::Mass>(), any_fluid(solver));
+    return solver.decomposition().sum(
+        analysis::total_mass(solver.particles().template get<field::Mass>(), any_fluid(solver)));
   }
 
   /// Volume of the grains (saturated sediment), sum m_i / rho_i, m^2 per metre of tank width.
@@ -395,15 +408,15 @@ struct SubmergedCollapse {
     double volume = 0;
     for (std::size_t i = 0; i < p.size(); ++i)
       if (is_grain(i)) volume += static_cast<double>(m[i]) / static_cast<double>(rho[i]);
-    return volume;
+    return solver.decomposition().sum(volume);
   }
 
   /// Kinetic energy of the grains, J per metre of tank width.
   template <class S>
   [[nodiscard]] static double kinetic_energy(const S& solver) {
     const auto& p = solver.particles();
-    return analysis::kinetic_energy(p.template get<field::Mass>(),
-                                    p.template get<field::Velocity>(), grains(solver));
+    return solver.decomposition().sum(analysis::kinetic_energy(
+        p.template get<field::Mass>(), p.template get<field::Velocity>(), grains(solver)));
   }
 };
 

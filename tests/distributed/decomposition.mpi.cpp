@@ -9,7 +9,7 @@
 //   exactly), and particles did cross the boxes' faces (migration was exercised);
 // - the one-process run agrees with silt::Solver's default (which keeps each cell's particles in
 //   the order they arrive, so its sums differ in order): round-off that grows with the steps,
-//   bounded here by a tolerance stated per case;
+//   bounded here by a tolerance stated per case (the Darcy case's solve error, submerged_darcy);
 // - in a periodic box of water translating at a uniform velocity (no gravity), every particle
 //   is where x0 + U t puts it, on whichever process now owns it.
 // Exit status 0 when all pass; each check prints PASS/FAIL on rank 0.
@@ -27,6 +27,7 @@
 
 #include "dam_break_3d/dam_break_3d.hpp"
 #include "movable_bed_dam_break/movable_bed_dam_break.hpp"
+#include "submerged_collapse/submerged_collapse.hpp"
 #include "water_dam_break/water_dam_break.hpp"
 
 namespace {
@@ -125,7 +126,7 @@ void compare(const std::string& name, Shared& shared, Shared alone, Plain plain,
   }
   std::ostringstream text;
   text << name << ": one process against the default solver: largest |dx| = " << worst
-       << " m (round-off; tolerance " << plain_tolerance << " m)";
+       << " m (tolerance " << plain_tolerance << " m)";
   report(worst <= plain_tolerance, text.str());
 }
 
@@ -246,6 +247,29 @@ void movable_bed(const std::string& name, int steps, double plain_tolerance = 1e
       plain_tolerance);
 }
 
+/// The submerged collapse of a loose column (Rondon et al. 2011) with dilatancy and the Darcy
+/// excess pore pressure on the Terzaghi column: the Darcy solve's unknowns, CG and line search
+/// across processes. The column is 16 cm long in the 24 cm tank, so that the boxes' faces
+/// cross the grains. Against the default solver the difference is not round-off: during the
+/// release the Newton iteration stops at its 30 iterations unconverged (last change up to
+/// 3 Pa, measured at steps 3-24), and that iterate follows the order of the sums. The bound
+/// is 1e-5 m (dx / 400); measured 5.3e-7 m after 100 steps.
+void submerged_darcy() {
+  examples::SubmergedCollapse setup;
+  setup.dx = 0.004;
+  setup.column_length = 0.16;
+  using Model = examples::SubmergedCollapse::Dilatant;
+  using Shared = silt::Solver<2, examples::SubmergedCollapse::PhasesWith<rheology::MuJ>, Model,
+                              boundary::DynamicNoSlip, diffusion::DeltaSph, viscous_stage::Explicit,
+                              distributed::Mpi>;
+  auto shared = setup.make_solver<rheology::MuJ, Model, viscous_stage::Explicit, Shared>(
+      distributed::Mpi(MPI_COMM_WORLD));
+  compare("submerged loose column 16 cm long (Darcy excess pore pressure, dx = 4 mm)", shared,
+          setup.make_solver<rheology::MuJ, Model, viscous_stage::Explicit, Shared>(
+              distributed::Mpi(MPI_COMM_SELF)),
+          setup.make_solver<rheology::MuJ, Model>(), 100, 1e-5, false);
+}
+
 /// A sediment bed under water in a tank taller than wide, so that the boxes are cut across
 /// the columns: the Terzaghi column's surface must come from the process above.
 void tall_bed() {
@@ -322,6 +346,7 @@ int main(int argc, char** argv) {
     movable_bed<effective_pressure::FourtakasRogers>(
         "movable bed (Fourtakas & Rogers, dx = 0.025 m)", 100);
     tall_bed();
+    submerged_darcy();
     // The implicit viscous solve: conjugate gradient with sums per cell and halo updates of
     // its vectors. The default solver sums in other blocks, so its solves differ in round-off
     // (4e-16 m after 100 steps, measured).

@@ -9,7 +9,8 @@
 #   folder, and requires both summaries to carry the same state_hash and steps (the total),
 #   the resumed one fewer steps_this_run; both are --quiet: nothing on stdout.
 #   same_state: runs ARGS as LAUNCH and as LAUNCH_B say (--quiet) and requires the same
-#   state_hash and steps: a distributed run on two process counts.
+#   state_hash and steps, and the same contents of each file of SAME_FILES under OUT: a
+#   distributed run on two process counts.
 #   -DKEYS=<;-list of summary.json keys that must be present> -DFILES=<;-list of files under OUT>
 #   -DLAUNCH=<;-list> runs the program under it (e.g. mpirun;-np;2); -DRESUME_LAUNCH the
 #   resumed run of restart (default LAUNCH).
@@ -37,7 +38,15 @@ if(MODE STREQUAL "same_state")
     message(FATAL_ERROR "'${LAUNCH}' ended in ${hash_a} after ${steps_a} steps, '${LAUNCH_B}' in "
       "${hash_b} after ${steps_b}")
   endif()
-  message(STATUS "'${LAUNCH}' and '${LAUNCH_B}': state_hash ${hash_a} after ${steps_a} steps")
+  foreach(name IN LISTS SAME_FILES)
+    file(READ "${OUT}/a/${name}" text_a)
+    file(READ "${OUT}/b/${name}" text_b)
+    if(NOT text_a STREQUAL text_b)
+      message(FATAL_ERROR "${name} differs between '${LAUNCH}' and '${LAUNCH_B}' (${OUT}/a, ${OUT}/b)")
+    endif()
+  endforeach()
+  message(STATUS "'${LAUNCH}' and '${LAUNCH_B}': state_hash ${hash_a} after ${steps_a} steps; "
+    "the same ${SAME_FILES}")
   return()
 endif()
 get_filename_component(program "${EXE}" NAME)

@@ -185,21 +185,23 @@ class Mpi {
     CellRows(const Mpi& mpi, const Grid& grid) : mpi_(mpi), grid_(grid) {}
     template <class Sums, class Body>
     [[nodiscard]] Sums sum(std::int64_t /*n*/, std::vector<Sums>& partial, const Body& body) const {
-      partial.assign(grid_.cell_count(), Sums::Zero());
       const auto& cells = mpi_.owned_cells_;
-      // Threads take runs of cells (a cell's sum does not depend on which thread forms it).
-      constexpr std::size_t run = 64;
-      const auto runs = static_cast<std::int64_t>((cells.size() + run - 1) / run);
-      parallel::for_each(runs, [&](std::int64_t k) {
-        const std::size_t end = std::min(cells.size(), (static_cast<std::size_t>(k) + 1) * run);
-        for (std::size_t m = static_cast<std::size_t>(k) * run; m < end; ++m) {
+      const auto& runs = mpi_.cell_runs_;
+      // A sum per cell of the grid, added over the processes; alone, only its cells.
+      const bool alone = mpi_.size() == 1;
+      partial.assign(alone ? cells.size() : grid_.cell_count(), Sums::Zero());
+      // Threads take runs of cells of about equal particle counts (a cell's sum does not depend
+      // on which thread forms it).
+      parallel::for_each(static_cast<std::int64_t>(runs.size()) - 1, [&](std::int64_t k) {
+        for (std::size_t m = runs[static_cast<std::size_t>(k)];
+             m < runs[static_cast<std::size_t>(k) + 1]; ++m) {
           const auto [first, last] = grid_.cell_slots(cells[m]);
           Sums sums = Sums::Zero();
-          if (first < last) body(std::int64_t{first}, std::int64_t{last}, sums);
-          partial[cells[m]] = sums;
+          body(std::int64_t{first}, std::int64_t{last}, sums);
+          partial[alone ? m : cells[m]] = sums;
         }
       });
-      if (mpi_.size() > 1) {
+      if (!alone) {
         const Stopwatch wait(mpi_.waiting_);
         MPI_Allreduce(MPI_IN_PLACE, partial.data()->data(),
                       static_cast<int>(partial.size() * Sums::SizeAtCompileTime), MPI_DOUBLE,
@@ -274,12 +276,15 @@ class Mpi {
   }
 
  private:
-  /// This process's cells of the grid, in the grid's order (row-major, x fastest).
+  /// This process's cells of the grid that hold particles, in the grid's order (row-major, x
+  /// fastest), and their runs for CellRows.
   template <int Dim, class Neighbours>
   void list_owned_cells(const Neighbours& neighbours) {
     const CellBox<Dim> mine = box_of<Dim>(rank());
     owned_cells_.clear();
+    cell_runs_.assign(1, 0);
     const auto& grid = neighbours.cells();
+    Index in_run = 0;
     for (std::size_t c = 0; c < grid.cell_count(); ++c) {
       std::array<Index, Dim> cell{};
       std::size_t rest = c;
@@ -287,8 +292,16 @@ class Mpi {
         cell[d] = static_cast<Index>(rest % grid.cell_count(d));
         rest /= grid.cell_count(d);
       }
-      if (mine.contains(cell)) owned_cells_.push_back(static_cast<Index>(c));
+      const auto [first, last] = grid.cell_slots(c);
+      if (first == last || !mine.contains(cell)) continue;
+      owned_cells_.push_back(static_cast<Index>(c));
+      in_run += last - first;
+      if (in_run >= run_particles) {
+        cell_runs_.push_back(owned_cells_.size());
+        in_run = 0;
+      }
     }
+    if (cell_runs_.back() != owned_cells_.size()) cell_runs_.push_back(owned_cells_.size());
   }
 
   template <int Dim>
@@ -499,7 +512,11 @@ class Mpi {
   std::vector<std::byte> send_;
   mutable std::vector<std::byte> vector_send_;
   std::vector<std::size_t> ghost_counts_;  ///< per rank: its particles in this halo
-  std::vector<Index> owned_cells_;         ///< this process's cells, in the grid's order
+  std::vector<Index> owned_cells_;  ///< this process's cells that hold particles, in grid order
+  /// Runs [cell_runs_[k], cell_runs_[k + 1]) of owned_cells_ of about run_particles particles
+  /// each, shared among the threads by CellRows.
+  std::vector<std::size_t> cell_runs_{0};
+  static constexpr Index run_particles = 256;
   std::vector<std::array<Index, 2>> cells_2_;
   std::vector<std::array<Index, 3>> cells_3_;
   bool halo_built_ = false;  ///< during a step of several processes

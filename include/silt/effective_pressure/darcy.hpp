@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <silt/core/fields.hpp>
 #include <silt/core/parallel.hpp>
 #include <silt/core/simulation_error.hpp>
@@ -70,6 +71,11 @@ struct DarcyReport {
 /// each CG to a relative residual of cg_tolerance, small enough that the Newton change measures
 /// the nonlinearity and not the linear error.
 /// The system is solved in double whatever the solver's Scalar.
+///
+/// With a distributed decomposition (System::distributed) each process forms the rows of the
+/// particles it owns, the halo's unknowns and iterates come from their owners, and every sum
+/// is the decomposition's (linear::rows_of), so the solve is the same on any number of
+/// processes.
 class DarcySolve {
  public:
   double pressure_tolerance = 1e-3;  ///< Pa
@@ -88,12 +94,16 @@ class DarcySolve {
                     std::span<Scalar> p) {
     const auto& particles = system.particles();
     const std::size_t n = particles.size();
+    const auto rows = linear::rows_of(system);
     const auto& m = particles.template get<field::Mass>();
     const auto& rho = particles.template get<field::Density>();
     volume_.resize(n);
     for (std::size_t i = 0; i < n; ++i)
       volume_[i] = static_cast<double>(m[i]) / static_cast<double>(rho[i]);
     find_unknowns(system, skeleton, pore_fluid, n);
+    // A halo particle's support reaches beyond this process's particles: its owner's flags.
+    rows.exchange(std::span<unsigned char>(unknown_));
+    rows.exchange(std::span<unsigned char>(surface_));
     assemble(system, pore_fluid, conductivity, n);
     x_.resize(n);
     b_.resize(n);
@@ -125,15 +135,21 @@ class DarcySolve {
               out[i] += (diagonal_[i] - matrix_.diagonal[i]) * in[i];
           },
           std::span<const double>(diagonal_), std::span<const Vec<1, double>>(b_),
-          std::span<Vec<1, double>>(x_), cg_tolerance, max_cg_iterations, work_);
+          std::span<Vec<1, double>>(x_), cg_tolerance, max_cg_iterations, work_, rows);
+      rows.exchange(std::span<Vec<1, double>>(x_));  // the CG sets the rows this process owns
       report.cg_iterations += linear.iterations;
-      const double step = line_search<Scalar>(source, n);
+      const double step = line_search<Scalar>(source, n, rows);
       double change = 0;
+      bool finite = true;
       for (std::size_t i = 0; i < n; ++i) {
         x_[i][0] = previous_[i][0] + step * (x_[i][0] - previous_[i][0]);
         change = std::max(change, std::abs(x_[i][0] - previous_[i][0]));
+        finite = finite && std::isfinite(x_[i][0]);
       }
-      report.change = change;
+      // Over the processes, so that all take the same branch.
+      report.change =
+          system.decomposition().max(finite ? change : std::numeric_limits<double>::infinity());
+      change = report.change;
       if (!std::isfinite(change))
         throw SimulationError("the Darcy pore-pressure solve gave a non-finite pressure");
       if (change <= pressure_tolerance) {
@@ -155,22 +171,28 @@ class DarcySolve {
   /// g(t) = d . F(previous_ + t d) increases with t from g(0) < 0: t = 1 where g(1) <= 0, else
   /// the root of g by regula falsi to |g| <= |g(0)| / 10. This makes Newton's method converge
   /// where s has a kink (a packing liquefied at p = P_drained) or varies steeply.
-  template <class Scalar, class Source>
-  [[nodiscard]] double line_search(const Source& source, std::size_t n) {
+  template <class Scalar, class Source, class Rows>
+  [[nodiscard]] double line_search(const Source& source, std::size_t n, const Rows& rows) {
     trial_.resize(n);
     product_.resize(n);
     const auto slope = [&](double t) {
       for (std::size_t i = 0; i < n; ++i)
         trial_[i][0] = previous_[i][0] + t * (x_[i][0] - previous_[i][0]);
-      matrix_.multiply(std::span<const Vec<1, double>>(trial_),
-                       std::span<Vec<1, double>>(product_));
-      double g = 0;
-      for (std::size_t i = 0; i < n; ++i) {
-        if (!unknown_[i]) continue;
-        const double s = source(static_cast<Index>(i), static_cast<Scalar>(trial_[i][0])).first;
-        g += (x_[i][0] - previous_[i][0]) * (product_[i][0] + volume_[i] * s);
-      }
-      return g;
+      const auto g =
+          rows.sum(static_cast<std::int64_t>(n), slopes_,
+                   [&](std::int64_t first, std::int64_t last, Slope& sum) {
+                     const auto begin = static_cast<std::size_t>(first);
+                     const auto end = static_cast<std::size_t>(last);
+                     matrix_.multiply(std::span<const Vec<1, double>>(trial_),
+                                      std::span<Vec<1, double>>(product_), begin, end);
+                     for (std::size_t i = begin; i < end; ++i) {
+                       if (!unknown_[i]) continue;
+                       const double s =
+                           source(static_cast<Index>(i), static_cast<Scalar>(trial_[i][0])).first;
+                       sum(0) += (x_[i][0] - previous_[i][0]) * (product_[i][0] + volume_[i] * s);
+                     }
+                   });
+      return g(0);
     };
     const double g0 = slope(0.0);
     double g1 = slope(1.0);
@@ -267,6 +289,8 @@ class DarcySolve {
   std::vector<double> diagonal_, volume_;
   std::vector<Vec<1, double>> x_, b_, previous_, trial_, product_;
   linear::CgWorkspace<1, double> work_;
+  using Slope = Eigen::Array<double, 1, 1>;
+  std::vector<Slope> slopes_;  ///< per-block sums of the line search
   DarcyReport last_{};
 };
 

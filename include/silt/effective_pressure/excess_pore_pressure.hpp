@@ -12,6 +12,7 @@
 #include <silt/core/integrated.hpp>
 #include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
+#include <silt/decomposition/single_process.hpp>
 #include <silt/effective_pressure/concept.hpp>
 #include <silt/effective_pressure/darcy.hpp>
 #include <silt/effective_pressure/terzaghi_column.hpp>
@@ -64,16 +65,25 @@ class ExcessPorePressure {
   using integrated = detail::TypeList<Integrated<field::SolidFraction, field::SolidFractionRate>>;
   static constexpr bool enabled = true;
   static constexpr bool neighbour_pass = true;  // rates(): the Darcy assembly
+  /// Under a distributed decomposition where the drained model is (DarcySolve runs on it).
+  static constexpr bool distributes = requires { requires Base::distributes; };
 
   Base drained{};                    ///< the drained model: P_t less the hydrostatic pore pressure
   Permeability permeability{};       ///< k(phi); CarmanKozeny needs the grain diameter
   double pressure_tolerance = 1e-3;  ///< Pa, DarcySolve's Newton tolerance
 
   /// The drained P_eff, then P_eff = max(P_drained - p_e, 0) at the skeleton's fluid particles.
-  template <class Particles, class Materials, int Dim, class Scalar>
+  /// `group`: the decomposition, for a drained model that reduces over the particles.
+  template <class Particles, class Materials, int Dim, class Scalar,
+            class Group = decomposition::SingleProcess>
   void update(Particles& particles, const Materials& materials, const Box<Dim, Scalar>& domain,
-              Scalar spacing, Scalar gravity) {
-    drained.update(particles, materials, domain, spacing, gravity);
+              Scalar spacing, Scalar gravity, const Group& group = {}) {
+    if constexpr (requires {
+                    drained.update(particles, materials, domain, spacing, gravity, group);
+                  })
+      drained.update(particles, materials, domain, spacing, gravity, group);
+    else
+      drained.update(particles, materials, domain, spacing, gravity);
     auto& p_eff = particles.template get<field::EffectivePressure>();
     auto& p_drained = particles.template get<field::DrainedEffectivePressure>();
     const auto& p_e = particles.template get<field::ExcessPorePressure>();

@@ -53,6 +53,16 @@ struct AllRows {
   void exchange(std::span<T> /*values*/) const {}
 };
 
+/// The rows of a solve over the particles of `system` (a Solver): its decomposition's where
+/// that is distributed (System::distributed), else AllRows.
+template <class System>
+[[nodiscard]] auto rows_of(const System& system) {
+  if constexpr (System::distributed)
+    return system.decomposition().linear_rows(system.neighbours().cells());
+  else
+    return AllRows{};
+}
+
 /// How one linear solve ended.
 struct SolveReport {
   int iterations = 0;      ///< CG iterations taken

@@ -101,12 +101,7 @@ struct Implicit {
     workspace.predicted = v;
     // With a distributed decomposition: the halo's copies of v*, rho, ... from their owners
     // before the matrix reads them, and the solve's rows and sums (the CG's `rows`).
-    const auto rows = [&] {
-      if constexpr (System::distributed)
-        return system.decomposition().linear_rows(system.neighbours().cells());
-      else
-        return linear::AllRows{};
-    }();
+    const auto rows = linear::rows_of(system);
     for (int pass = 0; pass <= picard_iterations; ++pass) {
       system.update_halo();
       if (pass > 0) {  // eta from the solved velocity

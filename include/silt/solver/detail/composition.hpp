@@ -207,8 +207,8 @@ struct Composition {
   static_assert(DecompositionPolicy<decomposition, particles>,
                 "silt::Solver: the decomposition policy does not satisfy "
                 "silt::DecompositionPolicy (see silt/decomposition/concept.hpp)");
-  // What a halo exchange before each pass cannot give yet: an effective-pressure model that
-  // does not say it distributes (the Darcy solve reaches beyond a rank's neighbours).
+  // An effective-pressure model that reaches beyond a process's neighbours must say it
+  // distributes (it reduces through the decomposition).
   static_assert(!decomposition::distributed || !effective_pressure::enabled ||
                     distributes_v<effective_pressure>,
                 "silt::Solver: a distributed decomposition does not yet support this "
