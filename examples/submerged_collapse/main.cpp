@@ -125,6 +125,12 @@ int simulate(const SubmergedCollapse& setup, silt::app::RunOptions options,
       .set("grain_volume_change", setup.grain_volume(solver) / initial_grain_volume - 1)
       .set("buoyant_weight_pa", setup.buoyant_weight())
       .set("data_found", data.has_value());
+  if constexpr (requires { solver.effective_pressure().solve_record(); }) {
+    const auto& darcy = solver.effective_pressure().solve_record();
+    json.set("darcy_solves", darcy.solves)
+        .set("darcy_unconverged_solves", darcy.unconverged)
+        .set("darcy_largest_unconverged_change_pa", darcy.largest_unconverged_change);
+  }
 
   // Comparison with the measurements: R_x (Eq. 35) per profile time, the relative front error
   // |model - data| / data at each measured time within the run, and the base pressure there.

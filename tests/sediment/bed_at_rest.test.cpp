@@ -33,6 +33,7 @@ struct BedResult {
   double model_error = 0;                    // the same against the model's own prediction
   double max_displacement = 0;               // of any sediment particle over the run, m
   double surface_spread = 0;                 // max - min of the column tops of the bed, m
+  std::size_t unconverged_solves = 0;        // Darcy solves that stopped unconverged
 };
 
 /// The sand's sediment rheology: mu(I) (NOTES.md), or mu(J) with dilatancy with the sand's
@@ -133,6 +134,7 @@ BedResult run_bed(double duration, double eta_max = 50) {
     result.model_error = std::max(result.model_error, std::abs(mean - own) / bottom);
   }
   if constexpr (Solver::template has_field<silt::field::ExcessPorePressure>) {
+    result.unconverged_solves = solver.effective_pressure().solve_record().unconverged;
     const auto& p_e = particles.template get<silt::field::ExcessPorePressure>();
     const auto& phi = particles.template get<silt::field::SolidFraction>();
     for (std::size_t i = 0; i < solver.size(); ++i) {
@@ -211,9 +213,10 @@ TEST_CASE("A bed at rest keeps p_e = 0 and phi with the dilatancy model on",
                               silt::viscous_stage::Implicit, silt::rheology::MuJ>(0.5, 1e4);
   std::printf(
       "Dilatant bed: error %.4f, |p_e| %.3f Pa, |phi - phi_0| %.2e (top two rows %.2e), "
-      "displacement %.4f dx\n",
+      "displacement %.4f dx, unconverged Darcy solves %zu\n",
       r.terzaghi_error, r.excess_pressure, r.solid_fraction_change, r.surface_solid_fraction_change,
-      r.max_displacement / dx);
+      r.max_displacement / dx, r.unconverged_solves);
+  CHECK(r.unconverged_solves == 0);  // at rest every Darcy solve meets its tolerance
   CHECK(r.terzaghi_error < 0.05);
   CHECK(r.excess_pressure < 0.01 * (rho_sat - rho_w) * g * bed);
   CHECK(r.solid_fraction_change < 1e-3);

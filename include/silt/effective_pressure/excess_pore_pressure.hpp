@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <silt/core/detail/type_list.hpp>
 #include <silt/core/family.hpp>
@@ -141,6 +142,7 @@ class ExcessPorePressure {
           return std::pair<double, double>{static_cast<double>(rheology.dilation_rate(s)), ds};
         },
         std::span<Scalar>(p_e.data(), p_e.size()));
+    record_.add(solve_.last());
     const auto count = static_cast<std::int64_t>(n);
     parallel::for_each(count, [&](std::int64_t ii) {
       const auto i = static_cast<Index>(ii);
@@ -156,6 +158,22 @@ class ExcessPorePressure {
 
   /// The last Darcy solve's report.
   [[nodiscard]] const DarcyReport& last_solve() const { return solve_.last(); }
+  /// The Darcy solves of this run (since the solver was built or restored): how many, how
+  /// many stopped at DarcySolve::max_newton_iterations before the pressure tolerance, and the
+  /// largest last change of those, Pa. A solve that stops there leaves p_e that far from the
+  /// solution, and the run goes on with it.
+  struct SolveRecord {
+    std::size_t solves = 0;
+    std::size_t unconverged = 0;
+    double largest_unconverged_change = 0;
+    void add(const DarcyReport& report) {
+      ++solves;
+      if (report.converged) return;
+      ++unconverged;
+      largest_unconverged_change = std::max(largest_unconverged_change, report.change);
+    }
+  };
+  [[nodiscard]] const SolveRecord& solve_record() const { return record_; }
 
   void validate() const {
     drained.validate();
@@ -186,6 +204,7 @@ class ExcessPorePressure {
   }
 
   DarcySolve solve_;
+  SolveRecord record_;
   std::vector<double> conductivity_;
 };
 
