@@ -129,7 +129,8 @@ int simulate(const SubmergedCollapse& setup, silt::app::RunOptions options,
     const auto& darcy = solver.effective_pressure().solve_record();
     json.set("darcy_solves", darcy.solves)
         .set("darcy_unconverged_solves", darcy.unconverged)
-        .set("darcy_largest_unconverged_change_pa", darcy.largest_unconverged_change);
+        .set("darcy_largest_unconverged_change_pa", darcy.largest_unconverged_change)
+        .set("darcy_most_newton_iterations", darcy.most_newton_iterations);
   }
 
   // Comparison with the measurements: R_x (Eq. 35) per profile time, the relative front error

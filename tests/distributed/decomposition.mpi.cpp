@@ -250,10 +250,11 @@ void movable_bed(const std::string& name, int steps, double plain_tolerance = 1e
 /// The submerged collapse of a loose column (Rondon et al. 2011) with dilatancy and the Darcy
 /// excess pore pressure on the Terzaghi column: the Darcy solve's unknowns, CG and line search
 /// across processes. The column is 16 cm long in the 24 cm tank, so that the boxes' faces
-/// cross the grains. Against the default solver the difference is not round-off: during the
-/// release the Newton iteration stops at its 30 iterations unconverged (last change up to
-/// 3 Pa, measured at steps 3-24), and that iterate follows the order of the sums. The bound
-/// is 1e-5 m (dx / 400); measured 5.3e-7 m after 100 steps.
+/// cross the grains. Against the default solver the difference is not round-off: each Newton
+/// solve stops within its tolerance, 1e-3 Pa, of the solution, in an iterate that follows the
+/// order of the sums. A pressure error dp moves a particle by about dp / (rho dx) t^2 / 2,
+/// 1.8e-8 m for dp = 1e-3 Pa, rho = 1825 kg/m^3 and t = 0.016 s: the bound is 2e-8 m
+/// (measured 3.8e-9 m; 1.05e-6 m when the Newton cap of 30 left solves unconverged).
 void submerged_darcy() {
   examples::SubmergedCollapse setup;
   setup.dx = 0.004;
@@ -267,7 +268,7 @@ void submerged_darcy() {
   compare("submerged loose column 16 cm long (Darcy excess pore pressure, dx = 4 mm)", shared,
           setup.make_solver<rheology::MuJ, Model, viscous_stage::Explicit, Shared>(
               distributed::Mpi(MPI_COMM_SELF)),
-          setup.make_solver<rheology::MuJ, Model>(), 100, 1e-5, false);
+          setup.make_solver<rheology::MuJ, Model>(), 100, 2e-8, false);
 }
 
 /// A sediment bed under water in a tank taller than wide, so that the boxes are cut across

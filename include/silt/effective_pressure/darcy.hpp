@@ -67,7 +67,11 @@ struct DarcyReport {
 /// each linear solve by Jacobi-preconditioned CG started from p^k.
 ///
 /// Tolerances: Newton stops when max |p^(k+1) - p^k| <= pressure_tolerance (Pa; the default
-/// 1e-3 Pa is 1e-5 of the buoyant weight of a centimetre-deep bed of glass beads, about 150 Pa);
+/// 1e-3 Pa is 1e-5 of the buoyant weight of a centimetre-deep bed of glass beads, about 150 Pa),
+/// or after max_newton_iterations, a safety net set well above what the loose submerged
+/// collapse's release takes (docs/validation.md): where a packing liquefies s(p) steepens
+/// without bound (phi_eq goes as sqrt(P_eff)) and then is flat, and the line search shortens
+/// the Newton steps;
 /// each CG to a relative residual of cg_tolerance, small enough that the Newton change measures
 /// the nonlinearity and not the linear error.
 /// The system is solved in double whatever the solver's Scalar.
@@ -79,7 +83,7 @@ struct DarcyReport {
 class DarcySolve {
  public:
   double pressure_tolerance = 1e-3;  ///< Pa
-  int max_newton_iterations = 30;
+  int max_newton_iterations = 200;
   double cg_tolerance = 1e-10;
   int max_cg_iterations = 5000;
   double surface_support = 0.75;  ///< see find_unknowns

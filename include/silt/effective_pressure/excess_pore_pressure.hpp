@@ -166,8 +166,10 @@ class ExcessPorePressure {
     std::size_t solves = 0;
     std::size_t unconverged = 0;
     double largest_unconverged_change = 0;
+    int most_newton_iterations = 0;  ///< of any one solve
     void add(const DarcyReport& report) {
       ++solves;
+      most_newton_iterations = std::max(most_newton_iterations, report.newton_iterations);
       if (report.converged) return;
       ++unconverged;
       largest_unconverged_change = std::max(largest_unconverged_change, report.change);
