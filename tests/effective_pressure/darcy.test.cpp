@@ -122,3 +122,23 @@ TEST_CASE("Darcy solve: a dilating layer has the same profile with the opposite 
           "[effective_pressure][physics]") {
   CHECK(profile_error(make_solver(layer / 40), 2e-3, 1e-7) < 0.02);
 }
+
+TEST_CASE("ExcessPorePressure names a sediment particle without a solid fraction",
+          "[effective_pressure][validation]") {
+  const double dx = layer / 10;
+  silt::Scene<2> scene(dx);
+  scene.add_fluid_block({{0, 0}, {width, layer}}, silt::phase::sediment);
+  scene.add_fluid_block({{0, layer}, {width, layer + water}}, silt::phase::water);
+  scene.add_tank({{0, 0}, {width, layer + water}},
+                 static_cast<int>(std::ceil(Solver::Kernel::support_in_h * 2.0)));
+  silt::SolverConfig<2> config;
+  config.particle_spacing = dx;
+  silt::effective_pressure::ExcessPorePressure<> pore;
+  pore.permeability.grain_diameter = 1e-3;
+  Solver solver(config, scene, phases(), pore);  // no Scene::set_solid_fraction
+  solver.initialise_at_rest();
+  CHECK_THROWS_WITH(solver.step(),
+                    Catch::Contains("ExcessPorePressure: sediment particle") &&
+                        Catch::Contains("has solid fraction 0.000000, outside (0, 1): set it "
+                                        "with Scene::set_solid_fraction"));
+}

@@ -117,7 +117,7 @@ class ExcessPorePressure {
     auto& rate = particles.template get<field::SolidFractionRate>();
     const std::size_t n = particles.size();
     const auto skeleton = [&](Index i) { return is_skeleton(i, particles, materials); };
-    check_solid_fractions(particles, skeleton);
+    check_solid_fractions(particles, skeleton, system.decomposition());
     conductivity_.assign(n, 0.0);
     for (std::size_t i = 0; i < n; ++i)
       if (skeleton(static_cast<Index>(i)))
@@ -191,18 +191,23 @@ class ExcessPorePressure {
            materials.phase_of(i, particles) == Materials::skeleton_phase;
   }
 
-  /// Throws std::invalid_argument if a skeleton particle's phi is not in (0, 1).
-  template <class Particles, class Skeleton>
-  static void check_solid_fractions(const Particles& particles, const Skeleton& skeleton) {
+  /// Throws std::invalid_argument if a skeleton particle's phi is not in (0, 1), on every
+  /// process of `group` (the decomposition) if on any.
+  template <class Particles, class Skeleton, class Group>
+  static void check_solid_fractions(const Particles& particles, const Skeleton& skeleton,
+                                    const Group& group) {
     const auto& phi = particles.template get<field::SolidFraction>();
     const auto& id = particles.template get<field::Id>();
-    for (std::size_t i = 0; i < particles.size(); ++i) {
+    std::string message;
+    for (std::size_t i = 0; i < particles.size() && message.empty(); ++i) {
       if (!skeleton(static_cast<Index>(i)) || (phi[i] > 0 && phi[i] < 1)) continue;
-      throw std::invalid_argument("ExcessPorePressure: sediment particle " + std::to_string(id[i]) +
-                                  " has solid fraction " +
-                                  std::to_string(static_cast<double>(phi[i])) +
-                                  ", outside (0, 1): set it with Scene::set_solid_fraction");
+      message = "sediment particle " + std::to_string(id[i]) + " has solid fraction " +
+                std::to_string(static_cast<double>(phi[i]));
     }
+    if (group.max(message.empty() ? 0 : 1) == 0) return;
+    if (message.empty()) message = "a sediment particle of another process has a solid fraction";
+    throw std::invalid_argument("ExcessPorePressure: " + message +
+                                ", outside (0, 1): set it with Scene::set_solid_fraction");
   }
 
   DarcySolve solve_;

@@ -87,13 +87,8 @@ class CellList {
     bool outside = false;
     for (Index p = 0; p < n; ++p) {
       Index key = 0;
-      for (int d = Dim - 1; d >= 0; --d) {
-        const Scalar x = positions[p][d];
-        const bool out =
-            config_.periodic[d] && !(x >= config_.domain.lower[d] && x < config_.domain.upper[d]);
-        outside = outside || out;
-        key = key * counts_[d] + cell_coordinate(d, x, out);
-      }
+      for (int d = Dim - 1; d >= 0; --d)
+        key = key * counts_[d] + binned_coordinate(d, positions[p][d], outside);
       keys_[p] = key;
       ++cell_start_[key];
     }
@@ -129,11 +124,8 @@ class CellList {
   /// The cell coordinates of x, as build() bins it.
   [[nodiscard]] std::array<Index, Dim> cell_of(const VecT& x) const {
     std::array<Index, Dim> cell{};
-    for (int d = 0; d < Dim; ++d) {
-      const bool out = config_.periodic[d] &&
-                       !(x[d] >= config_.domain.lower[d] && x[d] < config_.domain.upper[d]);
-      cell[d] = cell_coordinate(d, x[d], out);
-    }
+    bool outside = false;
+    for (int d = 0; d < Dim; ++d) cell[d] = binned_coordinate(d, x[d], outside);
     return cell;
   }
 
@@ -283,6 +275,15 @@ class CellList {
     s.precision(std::numeric_limits<Scalar>::max_digits10);
     s << "silt::neighbour::CellList: " << name << " = " << value << " " << range;
     throw std::invalid_argument(s.str());
+  }
+
+  /// The cell coordinate along d of x as build() bins it; sets `outside` where x lies off the
+  /// period on a periodic axis (it is wrapped), leaves it otherwise.
+  [[nodiscard]] Index binned_coordinate(int d, Scalar x, bool& outside) const {
+    const bool out =
+        config_.periodic[d] && !(x >= config_.domain.lower[d] && x < config_.domain.upper[d]);
+    outside = outside || out;
+    return cell_coordinate(d, x, out);
   }
 
   /// Cell coordinate along d. `outside`: x lies off the period on a periodic axis, so it is
