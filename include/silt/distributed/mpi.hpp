@@ -11,7 +11,6 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
-#include <cstring>
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
 #include <silt/core/parallel.hpp>
@@ -157,10 +156,7 @@ class Mpi {
     vector_send_.clear();
     std::vector<int> send_bytes(send_lists_.size()), recv_bytes(ghost_counts_.size());
     for (std::size_t r = 0; r < send_lists_.size(); ++r) {
-      for (const Index i : send_lists_[r]) {
-        const auto* bytes = reinterpret_cast<const std::byte*>(&values[i]);
-        vector_send_.insert(vector_send_.end(), bytes, bytes + sizeof(T));
-      }
+      append_values(values, std::span<const Index>(send_lists_[r]), vector_send_);
       send_bytes[r] = static_cast<int>(send_lists_[r].size() * sizeof(T));
       recv_bytes[r] = static_cast<int>(ghost_counts_[r] * sizeof(T));
     }
@@ -169,9 +165,7 @@ class Mpi {
       const Stopwatch wait(waiting_);
       received = exchange(comm_, vector_send_, send_bytes, recv_bytes);
     }
-    for (std::size_t g = 0; g < ghost_slots_.size(); ++g)
-      std::memcpy(static_cast<void*>(&values[ghost_slots_[g]]), received.data() + g * sizeof(T),
-                  sizeof(T));
+    read_values(values, std::span<const std::byte>(received), std::span<const Index>(ghost_slots_));
   }
 
   /// The rows of a conjugate gradient (linear::conjugate_gradient's `rows`) over this process's
@@ -399,12 +393,8 @@ class Mpi {
         }
       keep[i] = 0;
     }
-    send_.clear();
-    std::vector<int> send_bytes(leaving.size());
-    for (std::size_t r = 0; r < leaving.size(); ++r) {
-      pack(particles, std::span<const Index>(leaving[r]), send_);
-      send_bytes[r] = byte_count<Particles>(leaving[r].size());
-    }
+    std::vector<int> send_bytes;
+    pack_for_ranks(particles, leaving, send_bytes);
     std::vector<int> recv_bytes;
     const std::vector<std::byte> received = exchange(comm_, send_, send_bytes, recv_bytes);
     particles.keep_only(keep);
@@ -433,12 +423,7 @@ class Mpi {
         if (r != rank() && box_of<Dim>(r).touches(cells[i], counts, periodic))
           send_lists_[static_cast<std::size_t>(r)].push_back(static_cast<Index>(i));
     }
-    send_.clear();
-    send_bytes_.assign(send_lists_.size(), 0);
-    for (std::size_t r = 0; r < send_lists_.size(); ++r) {
-      pack(particles, std::span<const Index>(send_lists_[r]), send_);
-      send_bytes_[r] = byte_count<Particles>(send_lists_[r].size());
-    }
+    pack_for_ranks(particles, send_lists_, send_bytes_);
     recv_bytes_.clear();
     const std::vector<std::byte> received = exchange(comm_, send_, send_bytes_, recv_bytes_);
     ghost_counts_ = per_rank<Particles>(recv_bytes_);
@@ -460,6 +445,18 @@ class Mpi {
     halo_built_ = true;
     for (std::size_t g = 0; g < ghost_slots_.size(); ++g) ghost_slots_[g] = slot_of[owned + g];
     fresh_ = true;
+  }
+
+  /// send_ the particles of lists[r] for each rank r, in rank order; send_bytes[r] their bytes.
+  template <class Particles>
+  void pack_for_ranks(const Particles& particles, const std::vector<std::vector<Index>>& lists,
+                      std::vector<int>& send_bytes) {
+    send_.clear();
+    send_bytes.assign(lists.size(), 0);
+    for (std::size_t r = 0; r < lists.size(); ++r) {
+      pack(particles, std::span<const Index>(lists[r]), send_);
+      send_bytes[r] = byte_count<Particles>(lists[r].size());
+    }
   }
 
   template <class Particles>
