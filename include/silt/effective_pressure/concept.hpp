@@ -65,6 +65,18 @@ void subtract_pore_pressure(Particles& particles, const Materials& materials,
   });
 }
 
+/// model.update(particles, materials, domain, spacing, gravity), handing it the decomposition
+/// `group` as well where it takes one (a model that reduces over the particles, e.g.
+/// TerzaghiColumn's column surfaces).
+template <class Model, class Particles, class Materials, class Domain, class Scalar, class Group>
+void update_model(Model& model, Particles& particles, const Materials& materials,
+                  const Domain& domain, Scalar spacing, Scalar gravity, const Group& group) {
+  if constexpr (requires { model.update(particles, materials, domain, spacing, gravity, group); })
+    model.update(particles, materials, domain, spacing, gravity, group);
+  else
+    model.update(particles, materials, domain, spacing, gravity);
+}
+
 }  // namespace effective_pressure
 
 }  // namespace silt

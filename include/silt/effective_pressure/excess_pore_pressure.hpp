@@ -79,12 +79,7 @@ class ExcessPorePressure {
             class Group = decomposition::SingleProcess>
   void update(Particles& particles, const Materials& materials, const Box<Dim, Scalar>& domain,
               Scalar spacing, Scalar gravity, const Group& group = {}) {
-    if constexpr (requires {
-                    drained.update(particles, materials, domain, spacing, gravity, group);
-                  })
-      drained.update(particles, materials, domain, spacing, gravity, group);
-    else
-      drained.update(particles, materials, domain, spacing, gravity);
+    update_model(drained, particles, materials, domain, spacing, gravity, group);
     auto& p_eff = particles.template get<field::EffectivePressure>();
     auto& p_drained = particles.template get<field::DrainedEffectivePressure>();
     const auto& p_e = particles.template get<field::ExcessPorePressure>();

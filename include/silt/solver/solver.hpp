@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <silt/core/pair.hpp>
 #include <silt/core/parallel.hpp>
+#include <silt/effective_pressure/concept.hpp>
 #include <silt/initial/hydrostatic.hpp>
 #include <silt/neighbour/neighbours.hpp>
 #include <silt/phase/concept.hpp>
@@ -364,13 +365,8 @@ class Solver {
     if constexpr (EffectivePressure::enabled) {
       const auto dx = static_cast<Scalar>(config_.particle_spacing);
       const auto g = static_cast<Scalar>(config_.gravity.norm());
-      // A model that reduces over the particles takes the decomposition (TerzaghiColumn).
-      if constexpr (requires {
-                      effective_.update(particles_, materials_, domain(), dx, g, decomposition_);
-                    })
-        effective_.update(particles_, materials_, domain(), dx, g, decomposition_);
-      else
-        effective_.update(particles_, materials_, domain(), dx, g);
+      effective_pressure::update_model(effective_, particles_, materials_, domain(), dx, g,
+                                       decomposition_);
     }
   }
 
