@@ -101,6 +101,7 @@ if(SILT_BUILD_TESTS)
     "movable_bed_dam_break|dx_not_a_divisor_of_the_depth|dx = 0.02 m is invalid: must divide 0.05 m|--dx|0.02"
     "movable_bed_dam_break|dx_printed_readably|dx = 0.03 m is invalid: must divide 0.05 m|--dx|0.03"
     "movable_bed_dam_break|dx_above_the_divisor|dx = 0.06 m is invalid: must divide 0.05 m|--dx|0.06"
+    "movable_bed_dam_break|cfl_zero|--cfl: 0 is out of range \\(must be in \\(0, 1|--cfl|0"
     "dam_break_3d|dx_too_coarse|dx = 0.05 m is invalid: at most the box height / 4 = 0.04025 m|--dx|0.05"
     "granular_collapse|dx_too_coarse|dx = 0.03 m is invalid: at most min\\(l0, h0\\) / 4 = 0.00795 m|--dx|0.03"
     "submerged_collapse|dx_too_coarse|dx = 0.03 m is invalid: at most min\\(l0, h0\\) / 4 = 0.012 m|--dx|0.03")

@@ -13,21 +13,8 @@
 // Built with SILT_WITH_MPI it runs under `mpirun -np N movable_bed_dam_break ...`
 // (distributed::Mpi); the profiles, the front and the masses are combined over the processes.
 //
-// Measured (one thread on a shared 2-core machine, default flags but --frames-every 0; CPU
-// seconds, the wall time was 3x that under the load of other jobs):
-//   terzaghi, dx = 0.01:         19652 particles, 6194 steps to 1 s, 273 s; front 4.635 m
-//   fourtakas-rogers, dx = 0.01: 19652 particles, 6254 steps to 1 s, 270 s; front 4.632 m
-//   terzaghi, dx = 0.005:        72272 particles, 6214 steps to 0.5 s, 1075 s; front 4.053 m
-//                                at 0.5 s (4.046 m at dx = 0.01); 1 s would cost ~2200 s
-// mass_error 3e-15 (rounding). R_x (Eq. 35) of Fourtakas-Rogers against Terzaghi at dx = 0.01,
-// t = 0.25, 0.5, 0.75, 1 s: free surface 5.6e-5, 6.0e-4, 1.2e-3, 1.3e-3; bed 7.4e-4, 0.011,
-// 0.013, 0.018. Fourtakas-Rogers scours deeper by the gate (lowest bed within 0.25 m of it at
-// 1 s: 0.061 m against 0.075 m). R_x of dx = 0.01 against dx = 0.005 (Terzaghi) at 0.25 and
-// 0.5 s: free surface 2.8e-5, 5.5e-4; bed 5.4e-4, 0.011. The paper's two resolutions agree to
-// 1e-4 in their R_x against the experiment (Table 1); here the bed at 0.5 s differs between
-// resolutions as much as between the models: behind the front the top of the sand is that of
-// grains stirred into the water, noisy at either dx (docs/figures/movable_bed_t*.png). All
-// are below the paper's model-to-experiment R_x (Table 1: 0.03-0.16).
+// Measured results (steps, wall times, R_x between the models, the resolutions and the knobs):
+// docs/validation.md, the movable-bed table, and docs/accuracy-vs-time.md.
 #include <algorithm>
 #include <cmath>
 #include <iostream>
@@ -128,6 +115,10 @@ int main(int argc, char** argv) {
                    100.0);
     cli.add_option("--smoothing-ratio", setup.smoothing_ratio,
                    "h / dx (the walls get ceil(2 h / dx) layers)", 1.0, 4.0);
+    cli.add_option("--cfl", setup.cfl,
+                   "Courant number of the time step: dt = cfl min(h / (c_0 + max |mu_ij|), "
+                   "sqrt(h / |a|))",
+                   silt::app::Range{0.0, 1.0, true, false});
     std::string stage = "implicit";
     silt::app::add_viscous_stage_options(cli, stage, setup.implicit);
     std::vector<double> extra_times;

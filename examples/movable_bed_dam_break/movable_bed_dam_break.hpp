@@ -75,13 +75,13 @@ struct MovableBedDamBreak {
   double water_kinematic_viscosity = 1.0e-6;  ///< nu, m^2/s
   /// Cap on the mu(I) viscosity, Pa s. A grain under a shear stress tau below its yield stress
   /// mu_s p creeps at |gamma_dot| = tau / eta_max, so eta_max sets how well the bed that should
-  /// stay put does. With the default implicit viscous stage it costs no time step (the CFL step,
-  /// mean 1.6e-4 s at dx = 0.01, for any eta_max); with --viscous-stage explicit the step
-  /// 0.125 h^2 rho_sat / eta_max takes over from the acoustic one above about 500 Pa s at
-  /// dx = 0.01. Measured (explicit, dx = 0.025, Terzaghi), R_x of the bed against the 200 Pa s
-  /// run at 0.25, 0.5, 0.75, 1 s: 0.0020, 0.014, 0.036, 0.041 for 50 Pa s and 0.0005, 0.0032,
-  /// 0.010, 0.020 for 1000 Pa s: the profiles still move with eta_max below 1000 Pa s, hence
-  /// the implicit default with 1e4 Pa s (docs/validation.md).
+  /// stay put does. With the default implicit viscous stage it costs no time step (the CFL step
+  /// for any eta_max); with --viscous-stage explicit the step 0.125 h^2 rho_sat / eta_max takes
+  /// over from the acoustic one cfl h / c_0 above about 250 Pa s at dx = 0.01 (cfl = 0.4). Measured
+  /// (explicit, dx = 0.025, Terzaghi), R_x of the bed against the 200 Pa s run at 0.25, 0.5, 0.75,
+  /// 1 s: 0.0020, 0.014, 0.036, 0.041 for 50 Pa s and 0.0005, 0.0032, 0.010, 0.020 for 1000 Pa s:
+  /// the profiles still move with eta_max below 1000 Pa s, hence the implicit default with 1e4 Pa s
+  /// (docs/validation.md).
   double eta_max = 1.0e4;
 
   // Numerics.
@@ -93,7 +93,11 @@ struct MovableBedDamBreak {
   double dx = 0.01;                  ///< particle spacing, m (the paper's resolution)
   double sound_speed_factor = 10.0;  ///< c_0 / sqrt(g H), H = bed_thickness + water_depth
   double smoothing_ratio = 2.0;      ///< h / dx
-  double wall_height_factor = 2.0;   ///< wall height / H
+  /// Courant number of the time step (SolverConfig::cfl, whose default is 0.2). At 0.4 the
+  /// profiles stay within what a change of rounding moves them by, in half the steps
+  /// (docs/accuracy-vs-time.md).
+  double cfl = 0.4;
+  double wall_height_factor = 2.0;  ///< wall height / H
 
   /// H, the total depth behind the gate, m.
   [[nodiscard]] double total_depth() const { return bed_thickness + water_depth; }
@@ -168,6 +172,7 @@ struct MovableBedDamBreak {
       reject_dx(dx, at_most_rule("bed_thickness", bed_thickness, 2));
     require_in_range("sound_speed_factor", sound_speed_factor, 1.0, 100.0);
     require_in_range("smoothing_ratio", smoothing_ratio, 1.0, 4.0);
+    require_in_range("cfl", cfl, 0.0, 1.0, /*lower_open=*/true);
     require_in_range("wall_height_factor", wall_height_factor, 1.0, 10.0);
     phases().validate();
   }
@@ -191,6 +196,7 @@ struct MovableBedDamBreak {
     SolverConfig<2> config;
     config.particle_spacing = dx;
     config.smoothing_ratio = smoothing_ratio;
+    config.cfl = cfl;
     S solver(config, scene(), phases(), viscous_stage::settings<Stage>(implicit));
     solver.initialise_at_rest();
     return solver;

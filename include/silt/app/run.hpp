@@ -189,6 +189,7 @@ template <class Solver>
       .set("particle_steps_per_second", report.particle_steps_per_second)
       .set("bytes_per_particle", solver.bytes_per_particle())
       .set("smoothing_ratio", solver.config().smoothing_ratio)
+      .set("cfl", solver.config().cfl)
       .set("state_hash", hex(report.state_hash))
       .set("removed_particles", solver.decomposition().sum(solver.removed_count()));
   if constexpr (Solver::implicit_viscosity) {
