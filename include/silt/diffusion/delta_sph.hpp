@@ -3,6 +3,7 @@
 /// delta-SPH density diffusion.
 #pragma once
 
+#include <silt/core/detail/always_inline.hpp>
 #include <silt/core/family.hpp>
 #include <silt/core/pair.hpp>
 #include <silt/core/validate.hpp>
@@ -26,8 +27,10 @@ struct DeltaSph {
   double coefficient = 0.1;            ///< delta, dimensionless
   bool hydrostatic_correction = true;  ///< Fourtakas et al. (2019) correction
 
+  /// The pair's D rho_i / Dt share (above). Always inlined into the pair loops
+  /// (docs/throughput.md, "Why the code is shaped so").
   template <int Dim, class Scalar>
-  [[nodiscard]] Scalar density_rate(const Pair<Dim, Scalar>& pair) const {
+  [[nodiscard]] SILT_ALWAYS_INLINE Scalar density_rate(const Pair<Dim, Scalar>& pair) const {
     const auto& k = pair.constants;
     const Scalar c_sq = k.sound_speed * k.sound_speed;
     // c_0^2 (rho_ji - rho^H_ji): written with c_0^2 multiplied through, and m_j / rho_j as
