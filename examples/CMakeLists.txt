@@ -228,7 +228,8 @@ if(SILT_BUILD_TESTS)
       -P ${check})
   foreach(bad "--eta-max;0" "--eta-max;-1" "--sound-speed-factor;0" "--effective-pressure;darcy"
           "--profile-times;abc" "--profile-times;0.1,x" "--profile-times;-0.1"
-          "--profile-times;100" "--dx;0.02" "--dx;0")
+          "--profile-times;100" "--dx;0.02" "--dx;0" "--confinement-floor;-1"
+          "--dilatancy-coefficient;-1")
     string(REPLACE ";" "_" name "${bad}")
     add_test(NAME "example.submerged_collapse.rejects${name}"
       COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:submerged_collapse> -DMODE=bad_flag

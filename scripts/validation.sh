@@ -11,11 +11,12 @@
 #   <figures>/water_dam_break_front.png, granular_collapse_front.png,
 #   granular_collapse_runout_law.png,
 #   movable_bed_t{0.25,0.5,0.75,1}.png, movable_bed_front.png,
-#   submerged_collapse_{profiles,front,pore_pressure}.png, dam_break_3d_gauges.png
-# The page's text is written by hand from these. About 80 minutes on 2 threads of an idle
+#   submerged_collapse_{profiles,front,pore_pressure,dilatancy}.png, dam_break_3d_gauges.png
+# The page's text is written by hand from these. About 86 minutes on 2 threads of an idle
 # 2-core machine (granular l0/100 about 10 min, the dx = 0.005 m movable bed about 16 min,
 # the 2 mm submerged collapse about 7 min, the 3D dam break about 19 min at dx = 0.0322 m and
-# 9 min at 0.04 m, the water dam break at L/50 half a minute). Works from any current folder.
+# 9 min at 0.04 m, the dilatancy model's dense column about 5 min, the water dam break at L/50
+# half a minute). Works from any current folder.
 #
 # Usage: bash scripts/validation.sh [--quick]
 #   --quick  every run coarse and short (a smoke check of the whole chain, about a minute after
@@ -70,6 +71,7 @@ if ((quick)); then
   gc_aspects=(0.5 3) gc_aspect_dx=(0.0053 0.0053) gc_aspect_short=(--t-end 0.05)
   mb_dx=0.05 mb_fine_dx=0.025 mb_t=0.3 mb_fine_t=0.3 mb_explicit_t=0.3
   sc_dx=(0.006 0.008 0.01) sc_short=(--t-end 0.7)
+  sc_darcy_dx=0.01 sc_darcy_loose_t=0.7 sc_darcy_dense_t=0.7
   marin_short=(--t-end 0.3)
 else
   wdb_dx=(0.04 0.02) wdb_short=()
@@ -79,6 +81,7 @@ else
   gc_aspect_dx=(0.00106 0.00106 0.00106 0.00212 0.00212 0.00424)
   mb_dx=0.01 mb_fine_dx=0.005 mb_t=1.1 mb_fine_t=0.5 mb_explicit_t=1
   sc_dx=(0.002 0.003 0.004) sc_short=()
+  sc_darcy_dx=0.004 sc_darcy_loose_t=4 sc_darcy_dense_t=10
   marin_short=()
 fi
 
@@ -126,6 +129,11 @@ run sc_4mm_implicit submerged_collapse --dx "${sc_dx[2]}" --viscous-stage implic
   "${sc_short[@]}"
 run sc_4mm_implicit_1e4 submerged_collapse --dx "${sc_dx[2]}" --viscous-stage implicit \
   --eta-max 1e4 "${sc_short[@]}"
+# The dilatancy model (issue 17), loose and dense, at its defaults.
+run sc_darcy_loose submerged_collapse --pore-pressure darcy --dx "$sc_darcy_dx" \
+  --t-end "$sc_darcy_loose_t"
+run sc_darcy_dense submerged_collapse --pore-pressure darcy --packing dense --dx "$sc_darcy_dx" \
+  --t-end "$sc_darcy_dense_t"
 
 # 3D dam break against a box (Kleefsman et al. 2005): the default dx = 0.0322 m and 0.04 m.
 run marin_0322 dam_break_3d "${marin_short[@]}"
@@ -244,20 +252,36 @@ for name in ["mb_terzaghi", "mb_fourtakas", "mb_explicit_200", "mb_terzaghi_fine
                  f'{"0" if name == "mb_terzaghi" else rx(name, "free_surface")} | '
                  f'{s["final_front_m"]:.3f} m | {g(s["mass_error"], 2)} |')
 
+def submerged_columns(s):
+    """A submerged run's R_x at the profile times and its excess pore pressure at the measured
+    times against the data's."""
+    r = " / ".join(g(s.get(f"rx_t{t}"), 2) for t in ["0.66", "1.32", "2", "4"])
+    times = sorted(k[len("excess_pressure_pa_t"):] for k in s
+                   if k.startswith("excess_pressure_pa_t"))
+    pressure = ", ".join(f'{round(s["excess_pressure_pa_t" + t])} ({round(s["excess_pressure_data_pa_t" + t])})'
+                         for t in times) + " Pa" if times else "-"
+    return r, pressure
 lines += ["", "## Submerged collapse (against ../shared/data/rondon2011)", "",
           "| run | particles | steps | wall s | R_x 0.66 / 1.32 / 2 / 4 s | front error max / mean | excess pore pressure at the measured times (model; data) |",
           "|---|---:|---:|---:|---|---|---|"]
 for name in ["sc_2mm", "sc_3mm", "sc_4mm", "sc_4mm_eta_100", "sc_4mm_implicit",
              "sc_4mm_implicit_1e4"]:
     s = summary(name)
-    r = " / ".join(g(s.get(f"rx_t{t}"), 2) for t in ["0.66", "1.32", "2", "4"])
-    times = sorted(k[len("excess_pressure_pa_t"):] for k in s
-                   if k.startswith("excess_pressure_pa_t"))
-    pressure = ", ".join(f'{round(s["excess_pressure_pa_t" + t])} ({round(s["excess_pressure_data_pa_t" + t])})'
-                         for t in times) + " Pa" if times else "-"
+    r, pressure = submerged_columns(s)
     lines.append(f'| {name}: {s["viscous_stage"]}, eta_max {s["eta_max_pa_s"]:g} Pa s | '
                  f'{s["particles"]} | {s["steps"]} | {s["wall_seconds"]:.3g} | {r} | '
                  f'{g(s["front_error_max"], 2)} / {g(s["front_error_mean"], 2)} | {pressure} |')
+lines += ["", "## Submerged collapse, dilatancy model (loose against ../shared/data/rondon2011)", "",
+          "| run | particles | steps | wall s | R_x 0.66 / 1.32 / 2 / 4 s | front error max / mean | p_e at the measured times (model; data) | front at the end | p_e min | Darcy solves unconverged |",
+          "|---|---:|---:|---:|---|---|---|---|---:|---:|"]
+for name in ["sc_darcy_loose", "sc_darcy_dense"]:
+    s = summary(name)
+    r, pressure = submerged_columns(s)
+    lines.append(f'| {name}: {s["packing"]}, dx = {s["dx"]:g} m, {s["simulated_seconds"]:.2g} s | '
+                 f'{s["particles"]} | {s["steps"]} | {s["wall_seconds"]:.3g} | {r} | '
+                 f'{g(s["front_error_max"], 2)} / {g(s["front_error_mean"], 2)} | {pressure} | '
+                 f'{s["front_m"]:.3f} m | {s["excess_pressure_min_pa"]:.0f} Pa | '
+                 f'{s["darcy_unconverged_solves"]} |')
 lines += ["", "## 3D dam break against a box (against ../shared/data/kleefsman2005)", "",
           "| run | particles | steps | wall s | mean abs error H1 / H2 / H3 / H4 (m) | 2 cm arrival H1 / H2 / H3 (s) |",
           "|---|---:|---:|---:|---|---|"]
@@ -300,6 +324,9 @@ gnuplot -e "files='$out_dir/mb_terzaghi/front.csv $out_dir/mb_fourtakas/front.cs
   -e "reference_title='Ritter (1892)'" -e "xmax=$mb_t" scripts/plot_fronts.gp
 gnuplot -e "run='$out_dir/sc_2mm'" -e "coarse='$out_dir/sc_4mm'" -e "figures='$figure_dir'" \
   -e "data='$data_dir/rondon2011'" scripts/plot_submerged_collapse.gp
+gnuplot -e "loose='$out_dir/sc_darcy_loose'" -e "dense='$out_dir/sc_darcy_dense'" \
+  -e "figures='$figure_dir'" -e "data='$data_dir/rondon2011'" -e "label=', dx = $sc_darcy_dx m'" \
+  scripts/plot_dilatancy.gp
 
 gnuplot -e "files='$out_dir/marin_04/gauges.csv $out_dir/marin_0322/gauges.csv'" \
   -e "titles='SPH,\ dx\ 0.04\ m SPH,\ dx\ 0.0322\ m'" \

@@ -130,7 +130,8 @@ int simulate(const SubmergedCollapse& setup, silt::app::RunOptions options,
     json.set("darcy_solves", darcy.solves)
         .set("darcy_unconverged_solves", darcy.unconverged)
         .set("darcy_largest_unconverged_change_pa", darcy.largest_unconverged_change)
-        .set("darcy_most_newton_iterations", darcy.most_newton_iterations);
+        .set("darcy_most_newton_iterations", darcy.most_newton_iterations)
+        .set("minimum_confinement_pa", solver.effective_pressure().minimum_confinement);
   }
 
   // Comparison with the measurements: R_x (Eq. 35) per profile time, the relative front error
@@ -209,7 +210,8 @@ int main(int argc, char** argv) {
         defaults);
     cli.add_option("--eta-max", setup.eta_max,
                    "cap on the mu(I) viscosity [Pa s]: larger is closer to a yield stress "
-                   "(with --viscous-stage explicit the time step is proportional to 1 / eta_max)",
+                   "(with --viscous-stage explicit the time step is proportional to 1 / eta_max); "
+                   "1e4 with --pore-pressure darcy",
                    silt::app::Range::above(0));
     cli.add_option("--sound-speed-factor", setup.sound_speed_factor,
                    "c_0 of both phases as a multiple of sqrt(g h_f), h_f the fluid depth", 1.0,
@@ -221,13 +223,22 @@ int main(int argc, char** argv) {
     std::string pore = "hydrostatic";
     cli.add_choice("--pore-pressure", pore,
                    "darcy: mu(J) with dilatancy and the excess pore pressure of Darcy flow through "
-                   "the grains; hydrostatic: mu(I) on the drained model alone (the paper's)",
+                   "the grains, on the implicit viscous stage with --eta-max 1e4 unless those are "
+                   "given; hydrostatic: mu(I) on the drained model alone (the paper's)",
                    {"darcy", "hydrostatic"});
     std::string packing = "loose";
     cli.add_choice("--packing", packing,
                    "initial packing: loose (phi_0 = 0.55, h0 = 4.8 cm) or dense (phi_0 = 0.60, "
                    "h0 = 4.2 cm), l0 = 6 cm",
                    {"loose", "dense"});
+    cli.add_option(
+        "--confinement-floor", setup.confinement_floor,
+        "darcy: lower bound of the grains' drained effective pressure, in units of the buoyant "
+        "weight of half a particle layer, (rho_sat - rho_f) g dx / 2",
+        0.0, 10.0);
+    cli.add_option("--dilatancy-coefficient", setup.dilatancy_coefficient,
+                   "darcy: K of the dilatancy law tan(psi) = K (phi - phi_eq)",
+                   silt::app::Range::at_least(0));
     std::string stage = "explicit";  // see SubmergedCollapse::eta_max
     silt::app::add_viscous_stage_options(cli, stage, setup.implicit);
     std::vector<double> extra_times;
@@ -246,6 +257,11 @@ int main(int argc, char** argv) {
     silt::app::ProfileRecorder profiles(case_times, extra_times, options.t_end);
     setup.dx = options.dx;
     setup.set_packing(packing);
+    const bool darcy = pore == "darcy";
+    if (darcy) {  // unless the flags say otherwise: SubmergedCollapse::dilatant_eta_max
+      if (!cli.given("--viscous-stage")) stage = "implicit";
+      if (!cli.given("--eta-max")) setup.eta_max = SubmergedCollapse::dilatant_eta_max;
+    }
     setup.validate();  // before any output folder exists
     silt::app::set_thread_count(options.threads);
     // The loose-case data compare only with the loose column.
@@ -256,7 +272,6 @@ int main(int argc, char** argv) {
     using silt::rheology::MuI;
     using silt::rheology::MuJ;
     const bool terzaghi = model != "fourtakas-rogers";
-    const bool darcy = pore == "darcy";
     return silt::app::with_viscous_stage(stage, [&]<class Stage>(Stage) {
       const auto run = [&]<class Rheology, class Model>() {
         return simulate<Rheology, Model, Stage>(setup, options, profiles, model, pore, packing,

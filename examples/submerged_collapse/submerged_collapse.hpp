@@ -116,6 +116,18 @@ struct SubmergedCollapse {
   /// exceeds the aim of 0.05. So this case keeps the explicit stage with 40 Pa s by default,
   /// which at dx = 2 mm costs no extra steps.
   double eta_max = 40.0;
+  /// eta_max with the dilatancy model (--pore-pressure darcy), which takes the implicit stage:
+  /// there the pore pressure, not the cap, is to set how the column creeps, so the cap is high
+  /// enough not to (docs/validation.md compares 40, 1e4 and 1e5 Pa s).
+  static constexpr double dilatant_eta_max = 1e4;
+  /// The dilatancy model's floor on the drained P_eff in units of (rho_sat - rho_f) g dx / 2, the
+  /// buoyant weight that a particle's own half layer puts on its centre (minimum_confinement(),
+  /// ExcessPorePressure::minimum_confinement); 0 turns it off (docs/validation.md: what it
+  /// changes).
+  double confinement_floor = 1.0;
+  /// K of the dilatancy law tan(psi) = K (phi - phi_eq) (rheology::MuJ), the one constant
+  /// issue 17 allows to calibrate on the loose case; Pailha & Pouliquen's 4.09 by default.
+  double dilatancy_coefficient = rheology::MuJ{}.dilatancy_coefficient;
 
   // Numerics.
   /// CG settings of the implicit viscous stage (viscous_stage::Implicit, --viscous-stage).
@@ -142,14 +154,23 @@ struct SubmergedCollapse {
     return (saturated_density - fluid_density) * g * column_height;
   }
 
+  /// P_min of the dilatancy model (ExcessPorePressure::minimum_confinement), Pa: confinement_floor
+  /// times the buoyant weight of half a particle layer, (rho_sat - rho_f) g dx / 2.
+  [[nodiscard]] double minimum_confinement() const {
+    return confinement_floor * (saturated_density - fluid_density) * g * dx / 2;
+  }
+
   /// The sediment rheology: the mu(I) beads of Rondon et al. (2011) (materials::rondon_beads),
   /// or mu(J) with dilatancy (materials::rondon_beads_mu_j), with this setup's cap.
   template <class Rheology>
   [[nodiscard]] Rheology rheology() const {
-    if constexpr (std::is_same_v<Rheology, rheology::MuJ>)
-      return rheology::materials::rondon_beads_mu_j(fluid_viscosity, eta_max);
-    else
+    if constexpr (std::is_same_v<Rheology, rheology::MuJ>) {
+      auto mu_j = rheology::materials::rondon_beads_mu_j(fluid_viscosity, eta_max);
+      mu_j.dilatancy_coefficient = dilatancy_coefficient;
+      return mu_j;
+    } else {
       return rheology::materials::rondon_beads(eta_max);
+    }
   }
 
   /// The two phases: Newtonian fluid and the sediment, one sound speed.
@@ -186,6 +207,7 @@ struct SubmergedCollapse {
     require_particles_across(dx, "min(l0, h0)", std::min(column_length, column_height), 4);
     require_in_range("sound_speed_factor", sound_speed_factor, 1.0, 100.0);
     require_in_range("wall_height_factor", wall_height_factor, 1.0, 10.0);
+    require_in_range("confinement_floor", confinement_floor, 0.0, 10.0);
     phases<rheology::MuI>().validate();
     phases<rheology::MuJ>().validate();
   }
@@ -210,6 +232,8 @@ struct SubmergedCollapse {
     EffectivePressure model{};
     if constexpr (requires { model.permeability.grain_diameter; })
       model.permeability.grain_diameter = rheology::materials::rondon_beads(eta_max).grain_diameter;
+    if constexpr (requires { model.minimum_confinement; })
+      model.minimum_confinement = minimum_confinement();
     return model;
   }
 

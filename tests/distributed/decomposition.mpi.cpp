@@ -254,11 +254,15 @@ void movable_bed(const std::string& name, int steps, double plain_tolerance = 1e
 /// solve stops within its tolerance, 1e-3 Pa, of the solution, in an iterate that follows the
 /// order of the sums. A pressure error dp moves a particle by about dp / (rho dx) t^2 / 2,
 /// 1.8e-8 m for dp = 1e-3 Pa, rho = 1825 kg/m^3 and t = 0.016 s: the bound is 2e-8 m
-/// (measured 3.8e-9 m; 1.05e-6 m when the Newton cap of 30 left solves unconverged).
+/// (measured 3.8e-9 m; 1.05e-6 m when the Newton cap of 30 left solves unconverged). Without
+/// the example's confinement floor (a per-particle bound, nothing to distribute): with it the
+/// Newton iterations stop further from the solution, 6.6e-8 m at the 1e-3 Pa tolerance and
+/// 1.8e-9 m at 1e-4 Pa, so the bound above does not hold for it.
 void submerged_darcy() {
   examples::SubmergedCollapse setup;
   setup.dx = 0.004;
   setup.column_length = 0.16;
+  setup.confinement_floor = 0;
   using Model = examples::SubmergedCollapse::Dilatant;
   using Shared = silt::Solver<2, examples::SubmergedCollapse::PhasesWith<rheology::MuJ>, Model,
                               boundary::DynamicNoSlip, diffusion::DeltaSph, viscous_stage::Explicit,

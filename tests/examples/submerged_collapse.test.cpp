@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <type_traits>
 
 #include "support/skip.hpp"
 
@@ -28,15 +29,21 @@ using Drained = silt::effective_pressure::TerzaghiColumn;
 using Dilatant = SubmergedCollapse::Dilatant;
 
 /// The collapse at the coarse resolution, run to t_end, with a sediment rheology and an
-/// effective-pressure model.
+/// effective-pressure model, on the example's defaults for the model (the dilatancy model: the
+/// implicit stage with SubmergedCollapse::dilatant_eta_max).
 template <class Rheology = silt::rheology::MuI, class EffectivePressure = Drained>
 struct Run {
+  static constexpr bool dilatant = std::is_same_v<EffectivePressure, Dilatant>;
+  using Stage =
+      std::conditional_t<dilatant, silt::viscous_stage::Implicit, silt::viscous_stage::Explicit>;
   SubmergedCollapse setup;
-  SubmergedCollapse::SolverWith<Rheology, EffectivePressure> solver;
+  SubmergedCollapse::SolverWith<Rheology, EffectivePressure, Stage> solver;
   double initial_grain_mass, initial_fluid_mass, initial_grain_volume;
   double front_at_0636 = 0;  ///< deposit front at the measured time 0.636 s, m
 
-  Run() : setup(make_setup()), solver(setup.make_solver<Rheology, EffectivePressure>()) {
+  explicit Run(const std::string& packing = "loose")
+      : setup(make_setup(packing)),
+        solver(setup.make_solver<Rheology, EffectivePressure, Stage>()) {
     initial_grain_mass = setup.grain_mass(solver);
     initial_fluid_mass = setup.fluid_mass(solver);
     initial_grain_volume = setup.grain_volume(solver);
@@ -46,9 +53,11 @@ struct Run {
         front_at_0636 = setup.deposit_front(setup.bed_profile(solver));
     }
   }
-  static SubmergedCollapse make_setup() {
+  static SubmergedCollapse make_setup(const std::string& packing) {
     SubmergedCollapse s;
+    s.set_packing(packing);
     s.dx = coarse_dx;
+    if (dilatant) s.eta_max = SubmergedCollapse::dilatant_eta_max;
     return s;
   }
 };
@@ -140,10 +149,10 @@ TEST_CASE("Submerged collapse front within 15 percent at 0.636 s", "[.][aim][exa
 
 // Issue 17, the dilatancy model at dx = 4 mm. The loose column contracts as it starts, so the
 // pore fluid under it carries part of the grains' buoyant weight (rho_sat - rho_f) g h0 = 388 Pa:
-// p_e at the base under the column at 0.66 s is positive and below that weight (measured about
-// 150 Pa; the measured excess pore pressure at 1.13 s is 133 Pa; the drained model has no p_e).
-// The front at 0.636 s within the issue's 15% (measured 0.106, ahead of the data); R_x at 0.66 s
-// misses the aim 0.05 (measured 0.19: the deposit spreads too thin), a hidden [aim] test.
+// p_e at the base under the column at 0.66 s is positive and below that weight (measured 141 Pa;
+// the measured excess pore pressure at 1.13 s is 133 Pa; the drained model has no p_e).
+// The front at 0.636 s within the issue's 15% (measured error 0.008); R_x at 0.66 s misses the aim
+// 0.05 (measured 0.19: the column slumps flat too soon), a hidden [aim] test.
 TEST_CASE("Dilatancy model: positive excess pore pressure under the loose column, front in 15%",
           "[examples][validation][effective_pressure]") {
   const auto data = RondonData::load(SILT_DATA_DIR);
@@ -158,6 +167,31 @@ TEST_CASE("Dilatancy model: positive excess pore pressure under the loose column
   CHECK(base.darcy_excess < run.setup.buoyant_weight());
   const Comparison c = compare(*data, run);
   CHECK(c.front_error < 0.15);
+}
+
+// Issue 17, the dense column (phi_0 = 0.60) with the same parameters. It dilates as it starts to
+// move, so p_e at the base under it is negative, pressing the grains together, and it creeps
+// instead of collapsing: its runout front - l0 at 0.636 s below a quarter of the loose column's
+// measured one (10.3 cm). Measured: -273 Pa and 0.4 cm; without the confinement floor
+// (ExcessPorePressure::minimum_confinement) the surface grains dilate without bound and the
+// runout is 7.6 cm.
+TEST_CASE("Dilatancy model: the dense column creeps under a negative excess pore pressure",
+          "[examples][validation][effective_pressure]") {
+  const auto data = RondonData::load(SILT_DATA_DIR);
+  if (!data) SILT_SKIP("rondon2011 data not found under SILT_DATA_DIR");
+  const Run<silt::rheology::MuJ, Dilatant> run("dense");
+  const auto bed = run.setup.bed_profile(run.solver);
+  const auto base =
+      run.setup.base_pressure(run.solver, bed, run.setup.free_surface_profile(run.solver));
+  REQUIRE(data->front[1].first == Approx(0.636));
+  const double loose_runout = data->front[1].second - run.setup.column_length;
+  const double runout = run.front_at_0636 - run.setup.column_length;
+  std::printf(
+      "dense column: p_e at the base %.1f Pa at %.3f s, runout %.4f m at 0.636 s "
+      "(loose, measured: %.4f m)\n",
+      base.darcy_excess, run.solver.time(), runout, loose_runout);
+  CHECK(base.darcy_excess < 0);
+  CHECK(runout < 0.25 * loose_runout);
 }
 
 TEST_CASE("Dilatancy model: deposit profile within R_x 0.05 at 0.66 s", "[.][aim][examples]") {

@@ -57,7 +57,7 @@ constexpr double solid_fraction = 0.53;  // porosity 0.47 (NOTES.md)
 
 template <class EffectivePressure, class Stage = silt::viscous_stage::Explicit,
           class Rheology = silt::rheology::MuI>
-BedResult run_bed(double duration, double eta_max = 50) {
+BedResult run_bed(double duration, double eta_max = 50, double minimum_confinement = 0) {
   using Phases = silt::phase::WaterSediment<Rheology>;
   using Solver = silt::Solver<2, Phases, EffectivePressure, silt::boundary::DynamicNoSlip,
                               silt::diffusion::DeltaSph, Stage>;
@@ -78,6 +78,8 @@ BedResult run_bed(double duration, double eta_max = 50) {
   EffectivePressure model{};
   if constexpr (requires { model.permeability.grain_diameter; })
     model.permeability.grain_diameter = silt::rheology::materials::spinewine_sand(1).grain_diameter;
+  if constexpr (requires { model.minimum_confinement; })
+    model.minimum_confinement = minimum_confinement;
   Solver solver(config, scene, phases, model);
   solver.initialise_at_rest();
 
@@ -206,7 +208,8 @@ TEST_CASE("A bed at rest under water holds with implicit viscosity and eta_max =
 // Known limitation, printed, not asserted: the top row dilates (measured 0.011 in 0.5 s). Its
 // P_eff at rest, (rho_sat - rho_w) g dx / 2 = 44 Pa, is within the WCSPH pressure noise, so it
 // is often clipped to 0; then J = eta_f |gamma_dot| / P_eff is unbounded, phi_eq(J) -> 0, and the
-// velocity noise of a bed at rest (|gamma_dot| ~ 0.01 1/s) dilates it.
+// velocity noise of a bed at rest (|gamma_dot| ~ 0.01 1/s) dilates it. The confinement floor of
+// the next case bounds it.
 TEST_CASE("A bed at rest keeps p_e = 0 and phi with the dilatancy model on",
           "[sediment][physics][effective_pressure]") {
   const BedResult r = run_bed<silt::effective_pressure::ExcessPorePressure<>,
@@ -222,6 +225,30 @@ TEST_CASE("A bed at rest keeps p_e = 0 and phi with the dilatancy model on",
   CHECK(r.solid_fraction_change < 1e-3);
   CHECK(r.max_displacement < dx / 4);
   CHECK(r.surface_spread < dx / 2);
+}
+
+// Issue 17: the same with the floor on P_eff of ExcessPorePressure at the buoyant weight of half a
+// particle layer, (rho_sat - rho_w) g dx / 2 = 44 Pa, which bounds J at the surface. Then the top
+// two rows keep their packing: |phi - phi_0| below 5e-3, a tenth of the step between Rondon et
+// al.'s loose and dense packings (0.55, 0.60). Measured: they contract by 1.3e-3 (phi_0 = 0.53
+// lies below phi_eq(J) at the floor, and the bed at rest has velocity noise), where without the
+// floor they dilate by 0.011 (the case above). Everything else holds as above.
+TEST_CASE("A bed at rest keeps phi in its top rows with the dilatancy model's confinement floor",
+          "[sediment][physics][effective_pressure]") {
+  const BedResult r =
+      run_bed<silt::effective_pressure::ExcessPorePressure<>, silt::viscous_stage::Implicit,
+              silt::rheology::MuJ>(0.5, 1e4, (rho_sat - rho_w) * g * dx / 2);
+  std::printf(
+      "Dilatant bed with the floor: |p_e| %.3f Pa, |phi - phi_0| %.2e (top two rows %.2e), "
+      "displacement %.4f dx\n",
+      r.excess_pressure, r.solid_fraction_change, r.surface_solid_fraction_change,
+      r.max_displacement / dx);
+  CHECK(r.unconverged_solves == 0);
+  CHECK(r.terzaghi_error < 0.05);
+  CHECK(r.excess_pressure < 0.01 * (rho_sat - rho_w) * g * bed);
+  CHECK(r.solid_fraction_change < 1e-3);
+  CHECK(r.surface_solid_fraction_change < 5e-3);
+  CHECK(r.max_displacement < dx / 4);
 }
 
 // Issue 17: a composition that does not name the dilatancy model stores none of its fields.

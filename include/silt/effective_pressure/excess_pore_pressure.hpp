@@ -47,14 +47,23 @@ concept DilatantRheology = requires(const R& r, const rheology::State<Scalar>& s
 ///   no flux through walls (DarcySolve); div u_s depends on p_e through J = eta_f |gamma_dot| /
 ///   P_eff, and is solved with it;
 /// - the effective pressure is P_eff = max(P_drained - p_e, 0): a loose packing contracts, p_e
-///   rises and unloads the grains (liquefaction at 0); a dense one dilates, p_e falls and
-///   presses them together.
-/// Each force evaluation, update() (the prepare pass) subtracts the p_e of the previous
-/// evaluation from the drained P_eff, so the rheology of the gradient pass sees it; rates(),
-/// after the gradient pass, solves for the new p_e from that pass's |gamma_dot| and gives
-/// D phi / Dt. The mixture density of a sediment particle stays that of its phase: the change
-/// (rho_s - rho_f) delta phi is left out of its weight (4% for delta phi = 0.05 in glass beads
-/// and water).
+///   rises and unloads the grains (liquefaction at 0, where J -> infinity turns contraction into
+///   dilation); a dense one dilates, p_e falls and presses them together.
+///
+/// P_drained is raised to P_min where `minimum_confinement` P_min > 0 (0 by default: off): a
+/// particle stands for a layer of grains one spacing dx thick, so even at the skeleton's surface
+/// its centre carries the buoyant weight of the half layer above it, (rho_sat - rho_f) g dx / 2,
+/// which vanishes as dx -> 0. Without the floor the weakly compressible pressure, whose noise there
+/// exceeds that weight, clips the surface grains' drained P_eff to 0, and p_e, which vanishes at
+/// the skeleton's surface (DarcySolve), cannot raise it; then J = eta_f |gamma_dot| / P_eff is
+/// unbounded, phi_eq(J) -> 0, and the surface grains dilate without bound and flow at the fluid's
+/// viscosity (docs/validation.md, the dense submerged collapse). The floor is on the drained part
+/// only, so p_e can still liquefy a packing. Each force evaluation, update() (the prepare pass)
+/// subtracts the p_e of the previous evaluation from the drained P_eff, so the rheology of the
+/// gradient pass sees it; rates(), after the gradient pass, solves for the new p_e from that pass's
+/// |gamma_dot| and gives D phi / Dt. The mixture density of a sediment particle stays that of its
+/// phase: the change (rho_s - rho_f) delta phi is left out of its weight (4% for delta phi = 0.05
+/// in glass beads and water).
 template <class Base = TerzaghiColumn, class Permeability = CarmanKozeny>
 class ExcessPorePressure {
  public:
@@ -72,8 +81,10 @@ class ExcessPorePressure {
   Base drained{};                    ///< the drained model: P_t less the hydrostatic pore pressure
   Permeability permeability{};       ///< k(phi); CarmanKozeny needs the grain diameter
   double pressure_tolerance = 1e-3;  ///< Pa, DarcySolve's Newton tolerance
+  double minimum_confinement = 0;    ///< P_min, Pa: lower bound of P_drained (above), >= 0
 
-  /// The drained P_eff, then P_eff = max(P_drained - p_e, 0) at the skeleton's fluid particles.
+  /// The drained P_eff (at least P_min at the skeleton's particles), then P_eff =
+  /// max(P_drained - p_e, 0) at the skeleton's fluid particles.
   /// `group`: the decomposition, for a drained model that reduces over the particles.
   template <class Particles, class Materials, int Dim, class Scalar,
             class Group = decomposition::SingleProcess>
@@ -87,8 +98,11 @@ class ExcessPorePressure {
     parallel::for_each(n, [&](std::int64_t ii) {
       const auto i = static_cast<std::size_t>(ii);
       p_drained[i] = p_eff[i];
-      if (is_skeleton(static_cast<Index>(i), particles, materials))
+      if (is_skeleton(static_cast<Index>(i), particles, materials)) {
+        if (minimum_confinement > 0)
+          p_drained[i] = std::max(p_drained[i], static_cast<Scalar>(minimum_confinement));
         p_eff[i] = std::max(p_drained[i] - p_e[i], Scalar(0));
+      }
     });
   }
 
@@ -176,6 +190,7 @@ class ExcessPorePressure {
     drained.validate();
     permeability.validate();
     require_positive("ExcessPorePressure.pressure_tolerance", pressure_tolerance);
+    require_non_negative("ExcessPorePressure.minimum_confinement", minimum_confinement);
   }
 
  private:
