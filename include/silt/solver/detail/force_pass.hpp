@@ -191,13 +191,14 @@ typename System::scalar_type force_pass(System& system) {
           }
           Sums sums;
           neighbours.for_each_neighbour(i, positions,
-                                        [&](Index j, const VecType& r_ij, Scalar r_sq) {
-                                          const bool fluid_j = is_fluid(j);
-                                          if (!fluid_i && !fluid_j)
-                                            return;  // wall-wall pairs carry no physics
-                                          Rates::add(system, i, j, fluid_i, fluid_j, r_ij, r_sq,
-                                                     gradient(r_ij, r_sq), k, sums);
-                                        });
+                                        [&](Index j, const VecType& r_ij, Scalar r_sq)
+                                            SILT_ALWAYS_INLINE_LAMBDA {
+                                              const bool fluid_j = is_fluid(j);
+                                              if (!fluid_i && !fluid_j)
+                                                return;  // wall-wall pairs carry no physics
+                                              Rates::add(system, i, j, fluid_i, fluid_j, r_ij, r_sq,
+                                                         gradient(r_ij, r_sq), k, sums);
+                                            });
           drho[i] = sums.drho;
           if (!fluid_i) {
             a[i].setZero();
