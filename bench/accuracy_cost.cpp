@@ -376,6 +376,9 @@ StepCost single_phase_cost(const Given&... given) {
   return time_steps(solver);
 }
 
+/// The Spinewine sand's solid fraction (porosity 0.47, NOTES.md), for the dilatancy model.
+constexpr double sand_solid_fraction = 0.53;
+
 /// The same tank and column in a two-phase solver type: all water (`sediment_height` 0, so no
 /// pair is of unlike phases) or its lower `sediment_height` saturated sand.
 template <class Solver, class... Given>
@@ -387,6 +390,10 @@ StepCost two_phase_cost(double sediment_height, typename Solver::Phases phases,
   if (sediment_height > 0)
     scene.add_fluid_block({{0, 0}, {L, sediment_height}}, silt::phase::sediment);
   scene.add_fluid_block({{0, sediment_height}, {L, 2 * L}}, silt::phase::water);
+  if constexpr (Solver::template has_field<silt::field::SolidFraction>)  // the dilatancy model
+    if (sediment_height > 0)
+      scene.set_solid_fraction({{0, 0}, {L, sediment_height}}, silt::phase::sediment,
+                               sand_solid_fraction);
   silt::SolverConfig<2> config;
   config.particle_spacing = setup.dx;
   config.smoothing_ratio = setup.smoothing_ratio;
@@ -455,6 +462,25 @@ void policy_sweep() {
       print_cost(scene, "two-phase", "Total + Implicit (eta_max 1e4)",
                  two_phase_cost<TotalImplicit>(sediment, capped));
   }
+  // The dilatancy model (issue 17) against the same drained solver without it: mu(J) with the
+  // sand's friction, phi = 0.53, the Darcy excess pore pressure on the Terzaghi column.
+  const std::string sand = "water over sediment";
+  print_cost(sand, "two-phase", "TerzaghiColumn + Implicit (eta_max 1e4)",
+             two_phase_cost<silt::Solver<2, Phases, ep::TerzaghiColumn, d::DeltaSph, vs::Implicit>>(
+                 setup.column_width, capped));
+  using DilatantPhases = silt::phase::WaterSediment<silt::rheology::MuJ>;
+  DilatantPhases dilatant;
+  dilatant.sediment_rheology.mu_1 = capped.sediment_rheology.mu_s;
+  dilatant.sediment_rheology.mu_2 = capped.sediment_rheology.mu_2;
+  dilatant.sediment_rheology.fluid_viscosity = 1e-3;
+  dilatant.sediment_rheology.eta_max = 1e4;
+  ep::ExcessPorePressure<> pore;
+  pore.permeability.grain_diameter = capped.sediment_rheology.grain_diameter;
+  print_cost(
+      sand, "two-phase", "ExcessPorePressure<TerzaghiColumn> + MuJ + Implicit (eta_max 1e4)",
+      two_phase_cost<
+          silt::Solver<2, DilatantPhases, ep::ExcessPorePressure<>, d::DeltaSph, vs::Implicit>>(
+          setup.column_width, dilatant, pore));
 }
 
 }  // namespace
