@@ -50,20 +50,22 @@ concept DilatantRheology = requires(const R& r, const rheology::State<Scalar>& s
 ///   rises and unloads the grains (liquefaction at 0, where J -> infinity turns contraction into
 ///   dilation); a dense one dilates, p_e falls and presses them together.
 ///
+/// Each force evaluation, update() (the prepare pass) subtracts the p_e of the previous
+/// evaluation from the drained P_eff, so the rheology of the gradient pass sees it; rates(),
+/// after the gradient pass, solves for the new p_e from that pass's |gamma_dot| and gives
+/// D phi / Dt. The mixture density of a sediment particle stays that of its phase: the change
+/// (rho_s - rho_f) delta phi is left out of its weight (4% for delta phi = 0.05 in glass beads
+/// and water).
+///
 /// P_drained is raised to P_min where `minimum_confinement` P_min > 0 (0 by default: off): a
 /// particle stands for a layer of grains one spacing dx thick, so even at the skeleton's surface
 /// its centre carries the buoyant weight of the half layer above it, (rho_sat - rho_f) g dx / 2,
-/// which vanishes as dx -> 0. Without the floor the weakly compressible pressure, whose noise there
-/// exceeds that weight, clips the surface grains' drained P_eff to 0, and p_e, which vanishes at
-/// the skeleton's surface (DarcySolve), cannot raise it; then J = eta_f |gamma_dot| / P_eff is
-/// unbounded, phi_eq(J) -> 0, and the surface grains dilate without bound and flow at the fluid's
-/// viscosity (docs/validation.md, the dense submerged collapse). The floor is on the drained part
-/// only, so p_e can still liquefy a packing. Each force evaluation, update() (the prepare pass)
-/// subtracts the p_e of the previous evaluation from the drained P_eff, so the rheology of the
-/// gradient pass sees it; rates(), after the gradient pass, solves for the new p_e from that pass's
-/// |gamma_dot| and gives D phi / Dt. The mixture density of a sediment particle stays that of its
-/// phase: the change (rho_s - rho_f) delta phi is left out of its weight (4% for delta phi = 0.05
-/// in glass beads and water).
+/// which vanishes as dx -> 0. Without the floor the weakly compressible pressure, whose noise
+/// there exceeds that weight, clips the surface grains' drained P_eff to 0, and p_e, which
+/// vanishes at the skeleton's surface (DarcySolve), cannot raise it; then J = eta_f |gamma_dot| /
+/// P_eff is unbounded, phi_eq(J) -> 0, and the surface grains dilate without bound and flow at
+/// the fluid's viscosity (docs/validation.md, the dense submerged collapse). The floor is on the
+/// drained part only, so p_e can still liquefy a packing.
 template <class Base = TerzaghiColumn, class Permeability = CarmanKozeny>
 class ExcessPorePressure {
  public:
