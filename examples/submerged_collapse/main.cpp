@@ -131,6 +131,8 @@ int simulate(const SubmergedCollapse& setup, silt::app::RunOptions options,
         .set("darcy_unconverged_solves", darcy.unconverged)
         .set("darcy_largest_unconverged_change_pa", darcy.largest_unconverged_change)
         .set("darcy_most_newton_iterations", darcy.most_newton_iterations)
+        .set("darcy_newton_iterations_mean", darcy.newton_iterations_mean())
+        .set("darcy_cg_iterations_mean", darcy.cg_iterations_mean())
         .set("minimum_confinement_pa", solver.effective_pressure().minimum_confinement);
   }
 

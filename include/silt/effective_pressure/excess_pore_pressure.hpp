@@ -177,13 +177,24 @@ class ExcessPorePressure {
     std::size_t solves = 0;
     std::size_t unconverged = 0;
     double largest_unconverged_change = 0;
-    int most_newton_iterations = 0;  ///< of any one solve
+    int most_newton_iterations = 0;     ///< of any one solve
+    std::size_t newton_iterations = 0;  ///< over all solves
+    std::size_t cg_iterations = 0;      ///< over all solves
     void add(const DarcyReport& report) {
       ++solves;
+      newton_iterations += static_cast<std::size_t>(report.newton_iterations);
+      cg_iterations += static_cast<std::size_t>(report.cg_iterations);
       most_newton_iterations = std::max(most_newton_iterations, report.newton_iterations);
       if (report.converged) return;
       ++unconverged;
       largest_unconverged_change = std::max(largest_unconverged_change, report.change);
+    }
+    [[nodiscard]] double newton_iterations_mean() const { return per_solve(newton_iterations); }
+    [[nodiscard]] double cg_iterations_mean() const { return per_solve(cg_iterations); }
+
+   private:
+    [[nodiscard]] double per_solve(std::size_t total) const {
+      return solves > 0 ? static_cast<double>(total) / static_cast<double>(solves) : 0.0;
     }
   };
   [[nodiscard]] const SolveRecord& solve_record() const { return record_; }
