@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
-// The force pass against a brute-force sum over all pairs. Where the composition has no
-// neighbour list, the pass visits each pair once and adds its rates to both particles
-// (Solver::symmetric_force_pass), slab colour after colour; here every particle's acceleration,
+// The force pass against a brute-force sum over all pairs. The pass visits each pair once and
+// adds its rates to both particles, slab colour after colour; here every particle's acceleration,
 // density rate and the time step are recomputed by looping over all N^2 pairs with the same
 // policies' pair terms, on a disordered state (random velocities, densities off rest by up to
 // 1%), with walls, repulsive walls, and periodic axes (slab 0 of a periodic last axis has its
 // own colour). Reference: the sums of paper Eqs. 5-6 with Monaghan's viscosity and delta-SPH;
 // tolerance 1e-10 of the largest value, far above summation-order rounding (1e-15) and far
 // below any missing or doubled pair term.
+#include <algorithm>
+#include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <random>
@@ -145,7 +146,6 @@ silt::SolverConfig<2> config_2d(double dx) {
 TEST_CASE("The force pass sums every pair once on each side: dynamic walls and delta-SPH",
           "[solver][force_pass]") {
   using Solver = silt::Solver<2, silt::diffusion::DeltaSph>;
-  static_assert(Solver::symmetric_force_pass);
   const double dx = 0.01;
   silt::Scene<2> scene(dx);
   scene.add_fluid_block({P2(0.0, 0.0), P2(0.1, 0.1)});
@@ -157,7 +157,6 @@ TEST_CASE("The force pass sums every pair once on each side: dynamic walls and d
 TEST_CASE("The force pass sums every pair once on each side: repulsive walls",
           "[solver][force_pass]") {
   using Solver = silt::Solver<2, silt::boundary::Repulsive>;
-  static_assert(Solver::symmetric_force_pass);
   const double dx = 0.01;
   silt::Scene<2> scene(dx);
   scene.add_fluid_block({P2(0.0, 0.0), P2(0.1, 0.1)});
@@ -196,4 +195,91 @@ TEST_CASE("The force pass sums every pair once on each side: 3D, periodic on eve
   Solver solver(config, scene);
   REQUIRE(solver.neighbour_grid().slab_count() == 3);
   check_against_all_pairs(solver);
+}
+
+TEST_CASE("The force pass sums every pair once on each side: two materials, implicit stage",
+          "[solver][force_pass]") {
+  // Water over sediment (mu(I), Terzaghi column) with the implicit stage leaving the water's
+  // pairs explicit, and a sound speed per material, so that each side of a pair takes its own
+  // material's constants and each material its own acoustic bound. The reference sums the
+  // composition's own pair terms (detail::PairRates) over all N^2 ordered pairs: what is checked
+  // is the traversal, each pair once on each side, and the step of each material's bound.
+  using Phases = silt::phase::WaterSediment<silt::rheology::MuI>;
+  using Solver = silt::Solver<2, Phases, silt::effective_pressure::TerzaghiColumn,
+                              silt::boundary::DynamicNoSlip, silt::diffusion::DeltaSph,
+                              silt::viscous_stage::Implicit>;
+  using Vec = Solver::VecType;
+  const double dx = 0.01;
+  silt::Scene<2> scene(dx);
+  scene.add_fluid_block({P2(0.0, 0.0), P2(0.12, 0.05)}, silt::phase::sediment);
+  scene.add_fluid_block({P2(0.0, 0.05), P2(0.12, 0.1)}, silt::phase::water);
+  scene.add_tank({P2(0.0, 0.0), P2(0.3, 0.2)}, 4);
+  Phases phases;
+  phases.sediment_eos.reference_density = 2650;
+  // The faster sound in the sediment: the step is its bound, h / (c_s + its largest |mu_ij|).
+  phases.water_eos.speed_of_sound = 10;
+  phases.sediment_eos.speed_of_sound = 20;
+  phases.sediment_rheology = silt::rheology::materials::spinewine_sand(50);
+  silt::viscous_stage::Implicit stage;
+  stage.explicit_below = 0.1;
+  Solver solver(config_2d(dx), scene, phases, stage);
+  disorder(solver);
+  const double dt = solver.evaluate_rates();
+
+  const auto& particles = solver.particles();
+  const auto& x = particles.get<silt::field::Position>();
+  const auto& kind = particles.get<silt::field::ParticleKind>();
+  const auto& a = particles.get<silt::field::Acceleration>();
+  const auto& drho = particles.get<silt::field::DensityRate>();
+  const auto& materials = solver.materials();
+  const auto constants = solver.pair_constants();
+  const double h = solver.smoothing_length(), support = solver.kernel().support_radius();
+  const std::size_t n = solver.size();
+  double min_dt_force = 1e300;
+  std::array<double, Phases::count> max_mu{};
+  double a_error = 0, drho_error = 0, a_scale = 0, drho_scale = 0;
+  std::size_t sediment_pairs = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto ii = static_cast<silt::Index>(i);
+    const bool fluid_i = kind[i] == silt::field::Kind::fluid;
+    const auto phase_i = materials.phase_of(ii, particles);
+    silt::detail::PairRateSums<2, double> sums;
+    for (std::size_t j = 0; j < n; ++j) {
+      const auto jj = static_cast<silt::Index>(j);
+      const bool fluid_j = kind[j] == silt::field::Kind::fluid;
+      const Vec r_ij = solver.neighbour_grid().displacement(x[i], x[j]);
+      const double r_sq = r_ij.squaredNorm();
+      if (j == i || !(r_sq < support * support) || (!fluid_i && !fluid_j)) continue;
+      if (fluid_i && fluid_j && phase_i == silt::phase::sediment &&
+          materials.phase_of(jj, particles) == silt::phase::sediment)
+        ++sediment_pairs;
+      const Vec grad_w = solver.kernel().gradient_factor(std::sqrt(r_sq)) * r_ij;
+      silt::detail::PairRates<Solver>::add(solver, ii, jj, fluid_i, fluid_j, r_ij, r_sq, grad_w,
+                                           constants[phase_i], sums);
+    }
+    Vec a_ref = Vec::Zero();
+    if (fluid_i) {
+      a_ref = sums.acc + constants[phase_i].gravity;
+      min_dt_force = std::min(min_dt_force, std::sqrt(h / a_ref.norm()));
+      max_mu[phase_i] = std::max(max_mu[phase_i], sums.max_mu);
+    }
+    a_scale = std::max(a_scale, a_ref.norm());
+    drho_scale = std::max(drho_scale, std::abs(sums.drho));
+    a_error = std::max(a_error, (a[i] - a_ref).norm());
+    drho_error = std::max(drho_error, std::abs(drho[i] - sums.drho));
+  }
+  REQUIRE(sediment_pairs > 0);
+  REQUIRE(max_mu[silt::phase::water] > 0);
+  REQUIRE(max_mu[silt::phase::sediment] > 0);
+  double min_dt_acoustic = 1e300;
+  for (std::size_t phase = 0; phase < max_mu.size(); ++phase)
+    min_dt_acoustic = std::min(min_dt_acoustic, h / (constants[phase].sound_speed + max_mu[phase]));
+  double dt_ref = solver.config().cfl * std::min(min_dt_force, min_dt_acoustic);
+  const double nu_max = solver.viscous_stage().explicit_kinematic_viscosity(solver);
+  REQUIRE(nu_max > 0);
+  dt_ref = std::min(dt_ref, silt::time_step::viscous_bound(h, nu_max));
+  INFO("max |a| = " << a_scale << " m/s^2, max |drho/dt| = " << drho_scale << " kg/m^3/s");
+  CHECK(a_error <= 1e-10 * a_scale);
+  CHECK(drho_error <= 1e-10 * drho_scale);
+  CHECK(dt == Approx(dt_ref).epsilon(1e-12));
 }

@@ -40,8 +40,8 @@ namespace silt {
 /// term, then gravity and the time-step bound) and the policies' rates(); after each of the
 /// integrator's velocity updates, the viscous stage's solve. Every particle's sums come in a
 /// fixed order, so results do not depend on the thread count. Neighbours come through one seam
-/// (neighbour::Neighbours): with one pass per evaluation the force pass visits each pair once
-/// (symmetric_force_pass); with several, each gathers over a Verlet list (neighbour_list).
+/// (neighbour::Neighbours): the force pass visits each pair once over the cells; the other
+/// passes, where there are any, gather over a Verlet list (neighbour_list).
 template <int Dim, class... Policies>
 requires SupportedDim<Dim>
 class Solver {
@@ -79,11 +79,10 @@ class Solver {
       1 + int{gradient_pass} + int{wall_pass_v<Boundary>} + int{implicit_viscosity} +
       detail::rates_passes_v<Turbulence, Boundary, Diffusion, Materials, EffectivePressure,
                              ViscousStage, Transport>;
-  /// Whether the passes scan a neighbour list (neighbour::VerletList) instead of the cells: it
-  /// pays from two passes per evaluation (docs/throughput.md).
+  /// Whether the passes other than the force pass scan a neighbour list (neighbour::VerletList)
+  /// instead of the cells: it paid from two passes per evaluation when the force pass gathered
+  /// over it too (docs/throughput.md); with the symmetric force pass it is not measured again.
   static constexpr bool neighbour_list = neighbour_passes > 1;
-  /// Whether the force pass visits each pair once and adds its rates to both particles.
-  static constexpr bool symmetric_force_pass = !neighbour_list;
   /// Whether other processes hold part of the particles (a decomposition such as
   /// distributed::Mpi): particles() is then this process's part and, during a step, its halo.
   static constexpr bool distributed = Decomposition::distributed;

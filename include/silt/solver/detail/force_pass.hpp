@@ -86,9 +86,9 @@ struct PairRates {
 /// Sets every particle's acceleration (gravity included; zero for boundary particles) and
 /// density rate from the pair terms, and returns the stable step of Monaghan & Kos (1999):
 /// CFL min over fluid i of sqrt(h / |a_i|) and h / (c_0 + max_j |mu_ij|), capped by the
-/// explicit viscous bound (with an implicit stage, of the pairs it leaves explicit). With
-/// System::symmetric_force_pass each pair is visited once and its rates added to both particles
-/// (grad_j W_ji = -grad_i W_ij); otherwise every particle gathers over its own neighbours.
+/// explicit viscous bound (with an implicit stage, of the pairs it leaves explicit). Each pair
+/// is visited once, over the cells, and its rates added to both particles (grad_j W_ji =
+/// -grad_i W_ij), each side with the constants of its own material.
 template <class System>
 typename System::scalar_type force_pass(System& system) {
   using Scalar = typename System::scalar_type;
@@ -111,109 +111,62 @@ typename System::scalar_type force_pass(System& system) {
     return kernel.gradient_factor(std::sqrt(r_sq)) * r_ij;
   };
 
-  Scalar min_dt_force = std::numeric_limits<Scalar>::max();
+  parallel::for_each(n, [&](std::int64_t i) {
+    a[i].setZero();
+    drho[i] = 0;
+  });
+  // The largest |mu_ij| of each material's particles: the bound of material p is
+  // h / (c_p + its largest |mu_ij|).
+  using MaxMu = std::array<Scalar, System::Materials::count>;
+  const MaxMu max_mu = system.neighbours().template for_each_pair<MaxMu>(
+      positions,
+      [&](MaxMu& local_max_mu, Index i, auto&& later) SILT_ALWAYS_INLINE_LAMBDA {
+        const bool fluid_i = is_fluid(i);
+        const std::uint8_t phase_i = materials.phase_of(i, particles);
+        Sums sums_i;
+        later([&](Index j, const VecType& r_ij, Scalar r_sq) SILT_ALWAYS_INLINE_LAMBDA {
+          const bool fluid_j = is_fluid(j);
+          if (!fluid_i && !fluid_j) return;  // wall-wall pairs carry no physics
+          const std::uint8_t phase_j = materials.phase_of(j, particles);
+          const VecType grad_w = gradient(r_ij, r_sq);
+          Sums sums_j;
+          Rates::add(system, i, j, fluid_i, fluid_j, r_ij, r_sq, grad_w, constants[phase_i],
+                     sums_i);
+          Rates::add(system, j, i, fluid_j, fluid_i, -r_ij, r_sq, -grad_w, constants[phase_j],
+                     sums_j);
+          a[j] += sums_j.acc;
+          drho[j] += sums_j.drho;
+          local_max_mu[phase_j] = std::max(local_max_mu[phase_j], sums_j.max_mu);
+        });
+        a[i] += sums_i.acc;
+        drho[i] += sums_i.drho;
+        local_max_mu[phase_i] = std::max(local_max_mu[phase_i], sums_i.max_mu);
+      },
+      [](MaxMu left, const MaxMu& right) {
+        for (std::size_t phase = 0; phase < left.size(); ++phase)
+          left[phase] = std::max(left[phase], right[phase]);
+        return left;
+      });
+  // Gravity added; a fluid particle's force bound (not a halo copy's, whose sums lack the
+  // neighbours beyond the halo).
+  const Scalar min_dt_force = parallel::reduce(
+      n, std::numeric_limits<Scalar>::max(),
+      [&](std::int64_t ii, Scalar& min_dt) {
+        const auto i = static_cast<Index>(ii);
+        if (!is_fluid(i)) {
+          a[i].setZero();
+          return;
+        }
+        a[i] += constants[materials.phase_of(i, particles)].gravity;
+        const Scalar acc_norm = a[i].norm();
+        if (acc_norm > 0 && system.owns(i))
+          min_dt = std::min(min_dt, time_step::force_bound(h, acc_norm));
+      },
+      [](Scalar left, Scalar right) { return std::min(left, right); });
   Scalar min_dt_acoustic = std::numeric_limits<Scalar>::max();
-  // Fluid particle i's pair sums in a[i] made its acceleration (gravity added), and min_dt (a
-  // thread's copy of min_dt_force) lowered to its force bound (not by a halo copy's, whose sums
-  // lack the neighbours beyond the halo).
-  const auto add_gravity = [&](Index i, const PairConstants<System::dimension, Scalar>& k,
-                               Scalar& min_dt) {
-    a[i] += k.gravity;
-    const Scalar acc_norm = a[i].norm();
-    if (acc_norm > 0 && system.owns(i))
-      min_dt = std::min(min_dt, time_step::force_bound(h, acc_norm));
-  };
-  if constexpr (System::symmetric_force_pass) {
-    parallel::for_each(n, [&](std::int64_t i) {
-      a[i].setZero();
-      drho[i] = 0;
-    });
-    // The largest |mu_ij| of each material's particles: the bound of material p is
-    // h / (c_p + its largest |mu_ij|).
-    using MaxMu = std::array<Scalar, System::Materials::count>;
-    const MaxMu max_mu = system.neighbours().template for_each_pair<MaxMu>(
-        positions,
-        [&](MaxMu& local_max_mu, Index i, auto&& later) SILT_ALWAYS_INLINE_LAMBDA {
-          const bool fluid_i = is_fluid(i);
-          const std::uint8_t phase_i = materials.phase_of(i, particles);
-          Sums sums_i;
-          later([&](Index j, const VecType& r_ij, Scalar r_sq) SILT_ALWAYS_INLINE_LAMBDA {
-            const bool fluid_j = is_fluid(j);
-            if (!fluid_i && !fluid_j) return;  // wall-wall pairs carry no physics
-            const std::uint8_t phase_j = materials.phase_of(j, particles);
-            const VecType grad_w = gradient(r_ij, r_sq);
-            Sums sums_j;
-            Rates::add(system, i, j, fluid_i, fluid_j, r_ij, r_sq, grad_w, constants[phase_i],
-                       sums_i);
-            Rates::add(system, j, i, fluid_j, fluid_i, -r_ij, r_sq, -grad_w, constants[phase_j],
-                       sums_j);
-            a[j] += sums_j.acc;
-            drho[j] += sums_j.drho;
-            local_max_mu[phase_j] = std::max(local_max_mu[phase_j], sums_j.max_mu);
-          });
-          a[i] += sums_i.acc;
-          drho[i] += sums_i.drho;
-          local_max_mu[phase_i] = std::max(local_max_mu[phase_i], sums_i.max_mu);
-        },
-        [](MaxMu left, const MaxMu& right) {
-          for (std::size_t phase = 0; phase < left.size(); ++phase)
-            left[phase] = std::max(left[phase], right[phase]);
-          return left;
-        });
-    min_dt_force = parallel::reduce(
-        n, min_dt_force,
-        [&](std::int64_t ii, Scalar& min_dt) {
-          const auto i = static_cast<Index>(ii);
-          if (!is_fluid(i)) {
-            a[i].setZero();
-            return;
-          }
-          add_gravity(i, constants[materials.phase_of(i, particles)], min_dt);
-        },
-        [](Scalar left, Scalar right) { return std::min(left, right); });
-    for (std::size_t phase = 0; phase < max_mu.size(); ++phase)
-      min_dt_acoustic =
-          std::min(min_dt_acoustic,
-                   time_step::acoustic_bound(h, constants[phase].sound_speed, max_mu[phase]));
-  } else {
-    const auto& neighbours = system.neighbours();
-    using Bounds = std::array<Scalar, 2>;  // min_dt_force, min_dt_acoustic
-    const Bounds bounds = parallel::reduce_dynamic(
-        n, parallel::pass_chunk, Bounds{min_dt_force, min_dt_acoustic},
-        [&](std::int64_t ii, Bounds& bound) {
-          const auto i = static_cast<Index>(ii);
-          const bool fluid_i = is_fluid(i);
-          const auto& k = constants[materials.phase_of(i, particles)];
-          if (!fluid_i && !System::Boundary::in_sph_sums) {
-            a[i].setZero();
-            drho[i] = 0;
-            return;
-          }
-          Sums sums;
-          neighbours.for_each_neighbour(i, positions,
-                                        [&](Index j, const VecType& r_ij, Scalar r_sq)
-                                            SILT_ALWAYS_INLINE_LAMBDA {
-                                              const bool fluid_j = is_fluid(j);
-                                              if (!fluid_i && !fluid_j)
-                                                return;  // wall-wall pairs carry no physics
-                                              Rates::add(system, i, j, fluid_i, fluid_j, r_ij, r_sq,
-                                                         gradient(r_ij, r_sq), k, sums);
-                                            });
-          drho[i] = sums.drho;
-          if (!fluid_i) {
-            a[i].setZero();
-            return;
-          }
-          a[i] = sums.acc;
-          add_gravity(i, k, bound[0]);
-          bound[1] = std::min(bound[1], time_step::acoustic_bound(h, k.sound_speed, sums.max_mu));
-        },
-        [](const Bounds& left, const Bounds& right) {
-          return Bounds{std::min(left[0], right[0]), std::min(left[1], right[1])};
-        });
-    min_dt_force = bounds[0];
-    min_dt_acoustic = bounds[1];
-  }
+  for (std::size_t phase = 0; phase < max_mu.size(); ++phase)
+    min_dt_acoustic = std::min(
+        min_dt_acoustic, time_step::acoustic_bound(h, constants[phase].sound_speed, max_mu[phase]));
 
   Scalar dt = static_cast<Scalar>(system.config().cfl) * std::min(min_dt_force, min_dt_acoustic);
   // The explicit viscous bound: of every pair, or of those an implicit stage leaves explicit.
