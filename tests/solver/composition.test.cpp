@@ -408,10 +408,14 @@ TEST_CASE("Results do not depend on the neighbour list's skin", "[solver][compos
                                 silt::boundary::DynamicNoSlip, silt::viscous_stage::Implicit>;
   static_assert(Sediment::neighbour_list && Sediment::neighbour_passes == 4);
   check_skin_independence<Sediment>();
-  using Sps = silt::Solver<2, silt::turbulence::Sps, silt::viscosity::Laminar>;
-  static_assert(Sps::neighbour_list && Sps::neighbour_passes == 2);
+  using Sps = silt::Solver<2, silt::turbulence::Sps, silt::viscosity::Laminar,
+                           silt::boundary::DynamicNoSlip>;
+  static_assert(Sps::neighbour_list && Sps::neighbour_passes == 3);
   check_skin_independence<Sps>();
-  // One pass per evaluation: no list, and the knob is inert.
+  // One pass besides the force pass, or none: no list, and the knob is inert.
+  using SpsAlone = silt::Solver<2, silt::turbulence::Sps, silt::viscosity::Laminar>;
+  static_assert(!SpsAlone::neighbour_list && SpsAlone::neighbour_passes == 2);
+  check_skin_independence<SpsAlone>();
   static_assert(!silt::Solver<2>::neighbour_list);
   check_skin_independence<silt::Solver<2>>();
 }

@@ -41,7 +41,8 @@ namespace silt {
 /// integrator's velocity updates, the viscous stage's solve. Every particle's sums come in a
 /// fixed order, so results do not depend on the thread count. Neighbours come through one seam
 /// (neighbour::Neighbours): the force pass visits each pair once over the cells; the other
-/// passes, where there are any, gather over a Verlet list (neighbour_list).
+/// passes gather over the cells too, or over a Verlet list where there are two or more of them
+/// (neighbour_list).
 template <int Dim, class... Policies>
 requires SupportedDim<Dim>
 class Solver {
@@ -80,9 +81,9 @@ class Solver {
       detail::rates_passes_v<Turbulence, Boundary, Diffusion, Materials, EffectivePressure,
                              ViscousStage, Transport>;
   /// Whether the passes other than the force pass scan a neighbour list (neighbour::VerletList)
-  /// instead of the cells: it paid from two passes per evaluation when the force pass gathered
-  /// over it too (docs/throughput.md); with the symmetric force pass it is not measured again.
-  static constexpr bool neighbour_list = neighbour_passes > 1;
+  /// instead of the cells: from two such passes per evaluation. For one it saves no time and
+  /// costs about 270 bytes per particle in 2D (docs/accuracy-vs-time.md).
+  static constexpr bool neighbour_list = neighbour_passes > 2;
   /// Whether other processes hold part of the particles (a decomposition such as
   /// distributed::Mpi): particles() is then this process's part and, during a step, its halo.
   static constexpr bool distributed = Decomposition::distributed;
