@@ -15,7 +15,6 @@
 #include <silt/core/types.hpp>
 #include <silt/integrator/time_step.hpp>
 #include <span>
-#include <vector>
 
 namespace silt::detail {
 
