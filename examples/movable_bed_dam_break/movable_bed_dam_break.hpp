@@ -42,23 +42,24 @@ namespace silt::examples {
 /// Adami et al. 2012) under the bed and at x = 0 and x = 6 m, as in tests/sediment, so that
 /// the sand feels the floor's friction on the wall face rather than somewhere inside the
 /// boundary layers. The flume end is closed: Ritter's front (2 sqrt(g h0) = 3.7 m/s, an upper
-/// bound) would reach it at 0.81 s, but the front measured at dx = 0.01 m is at 4.64 m at 1 s
+/// bound) would reach it at 0.81 s, but the front measured at dx = 0.01 m is at 4.57 m at 1 s
 /// (Terzaghi; see main.cpp), 1.4 m short of it, so the end does not matter for the paper's
 /// 1 s. Walls rise to twice the total depth, clear of the splash.
 ///
 /// Numerics: Wendland C2 kernel, h = 2 dx, Tait equations of state (Eq. 19) with the same
 /// c_0 = 10 sqrt(g H) in both phases, H = 0.45 m the total depth (the largest flow speed,
 /// Ritter's 2 sqrt(g h0) = 3.7 m/s, is then Mach 0.18), delta-SPH density diffusion within
-/// each phase, predictor-corrector integration. Densities start at rest in each column
-/// (Solver::initialise_at_rest): hydrostatic water over a bed carrying its own weight and the
-/// water's, so that the only unbalanced force at t = 0 is the reservoir's face at the gate.
+/// each phase, leapfrog integration (one force evaluation and one implicit solve per step).
+/// Densities start at rest in each column (Solver::initialise_at_rest): hydrostatic water over a
+/// bed carrying its own weight and the water's, so that the only unbalanced force at t = 0 is the
+/// reservoir's face at the gate.
 struct MovableBedDamBreak {
   using Phases = phase::WaterSediment<rheology::MuI>;
   /// The example's composition with a given effective-pressure model and viscous stage (by
   /// default implicit, so that eta_max costs no time step).
   template <class EffectivePressure, class Stage = viscous_stage::Implicit>
   using SolverWith = silt::Solver<2, Phases, EffectivePressure, boundary::DynamicNoSlip,
-                                  diffusion::DeltaSph, Stage>;
+                                  diffusion::DeltaSph, Stage, integrator::Leapfrog>;
   using TerzaghiSolver = SolverWith<effective_pressure::TerzaghiColumn>;
   using FourtakasRogersSolver = SolverWith<effective_pressure::FourtakasRogers>;
   using Kernel = TerzaghiSolver::Kernel;

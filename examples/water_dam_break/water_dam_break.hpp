@@ -15,9 +15,10 @@ namespace silt::examples {
 
 /// A water column L wide and 2L high against the left wall of a tank 4L long (walls 3L high),
 /// released at t = 0. Dynamic boundaries, Wendland C2 kernel, delta-SPH density diffusion
-/// (Fourtakas et al. 2019) and Monaghan's artificial viscosity.
+/// (Fourtakas et al. 2019), Monaghan's artificial viscosity and leapfrog integration (one force
+/// evaluation per step).
 struct WaterDamBreak {
-  using Solver = silt::Solver<2, diffusion::DeltaSph>;
+  using Solver = silt::Solver<2, diffusion::DeltaSph, integrator::Leapfrog>;
 
   double column_width = 1.0;          ///< L, m
   double dx = 0.02;                   ///< particle spacing, m

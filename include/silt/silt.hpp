@@ -21,6 +21,7 @@
 #include <silt/effective_pressure/total.hpp>
 #include <silt/eos/linear.hpp>
 #include <silt/eos/tait.hpp>
+#include <silt/integrator/leapfrog.hpp>
 #include <silt/integrator/predictor_corrector.hpp>
 #include <silt/integrator/symplectic.hpp>
 #include <silt/kernel/cubic_spline.hpp>

@@ -70,6 +70,16 @@ std::vector<int> owners(const S& solver) {
   return owner;
 }
 
+/// Solver S with the MPI decomposition added: an example's composition, distributed.
+template <class S>
+struct AddMpi;
+template <int Dim, class... Policies>
+struct AddMpi<silt::Solver<Dim, Policies...>> {
+  using type = silt::Solver<Dim, Policies..., distributed::Mpi>;
+};
+template <class S>
+using WithMpi = typename AddMpi<S>::type;
+
 /// Runs `steps` steps of `shared` (on every process), `alone` (this process only) and `plain`
 /// (silt::Solver's default decomposition) and checks them as the file's comment says.
 template <class Shared, class Plain>
@@ -133,7 +143,7 @@ void compare(const std::string& name, Shared& shared, Shared alone, Plain plain,
 void water_dam_break() {
   examples::WaterDamBreak setup;
   setup.dx = 0.05;
-  using Shared = silt::Solver<2, diffusion::DeltaSph, distributed::Mpi>;
+  using Shared = WithMpi<examples::WaterDamBreak::Solver>;
   // max_imbalance = 1, checked every step: the boxes are bisected again at almost every step,
   // which must change nothing either.
   auto shared = setup.make_solver<Shared>(distributed::Mpi(MPI_COMM_WORLD, 1.0, 1));
@@ -230,9 +240,7 @@ void compare_at_rest(const std::string& name, const examples::MovableBedDamBreak
 
 /// The sediment composition of the movable bed with EffectivePressure and Stage, distributed.
 template <class EffectivePressure, class Stage>
-using SharedBed =
-    silt::Solver<2, examples::MovableBedDamBreak::Phases, EffectivePressure,
-                 boundary::DynamicNoSlip, diffusion::DeltaSph, Stage, distributed::Mpi>;
+using SharedBed = WithMpi<examples::MovableBedDamBreak::SolverWith<EffectivePressure, Stage>>;
 
 /// The movable bed of Spinewine (2005), two phases, effective pressure EffectivePressure (the
 /// Terzaghi column reaching across processes, or Fourtakas & Rogers per particle), densities

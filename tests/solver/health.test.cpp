@@ -7,6 +7,7 @@
 #include <limits>
 #include <silt/silt.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "support/small_dam_break.hpp"
@@ -15,7 +16,8 @@ namespace {
 
 using silt::test::small_dam_break;
 
-std::string error_of(silt::Solver<2>& solver) {
+template <class S>
+std::string error_of(S& solver) {
   try {
     solver.step();
   } catch (const silt::SimulationError& e) {
@@ -79,20 +81,21 @@ TEST_CASE("A healthy run passes the guard", "[solver][health]") {
   for (int k = 0; k < 20; ++k) REQUIRE_NOTHROW(solver.step());
 }
 
-TEST_CASE("A failed step leaves the solver at its last good state", "[solver][health]") {
+TEMPLATE_TEST_CASE("A failed step leaves the solver at its last good state", "[solver][health]",
+                   silt::Solver<2>, (silt::Solver<2, silt::integrator::Leapfrog>)) {
   // The small tank is a dam break: its step shrinks as the flow speeds up, so a floor just
   // below the first step is crossed after a few healthy steps.
-  const double first_step = small_dam_break().step();
-  auto solver = small_dam_break(/*min_time_step=*/0.999 * first_step);
-  STATIC_REQUIRE(silt::Solver<2>::restores_last_good_state);
+  const double first_step = small_dam_break<TestType>().step();
+  auto solver = small_dam_break<TestType>(/*min_time_step=*/0.999 * first_step);
+  STATIC_REQUIRE(TestType::restores_last_good_state);
   std::vector<silt::Vec<2, double>> last_x;
   std::vector<double> last_rho;
   double last_time = 0;
   std::size_t last_steps = 0;
   std::string message;
   for (int k = 0; k < 2000 && message.empty(); ++k) {
-    last_x = solver.particles().get<silt::field::Position>();
-    last_rho = solver.particles().get<silt::field::Density>();
+    last_x = std::as_const(solver).particles().template get<silt::field::Position>();
+    last_rho = std::as_const(solver).particles().template get<silt::field::Density>();
     last_time = solver.time();
     last_steps = solver.steps();
     message = error_of(solver);
@@ -105,8 +108,8 @@ TEST_CASE("A failed step leaves the solver at its last good state", "[solver][he
   CHECK(solver.time() == last_time);
   CHECK(solver.steps() == last_steps);
   // The start-of-step copies are taken after the neighbour sort: compare as sets by id.
-  const auto& x = solver.particles().get<silt::field::Position>();
-  const auto& rho = solver.particles().get<silt::field::Density>();
+  const auto& x = std::as_const(solver).particles().template get<silt::field::Position>();
+  const auto& rho = std::as_const(solver).particles().template get<silt::field::Density>();
   std::vector<double> x_sorted, last_sorted;
   for (std::size_t i = 0; i < x.size(); ++i) {
     REQUIRE(x[i].allFinite());

@@ -59,6 +59,10 @@ TEST_CASE("Poiseuille flow with the symplectic integrator", "[solver][physics]")
   check_errors(sample_times, poiseuille_errors<silt::integrator::Symplectic>(20, sample_times));
 }
 
+TEST_CASE("Poiseuille flow with the leapfrog integrator", "[solver][physics]") {
+  check_errors(sample_times, poiseuille_errors<silt::integrator::Leapfrog>(20, sample_times));
+}
+
 TEST_CASE("Poiseuille flow in single precision", "[solver][physics][float]") {
   check_errors(sample_times, poiseuille_errors<silt::Precision<float>>(20, sample_times));
 }

@@ -25,6 +25,7 @@
 #include <silt/silt.hpp>
 #include <silt/viscosity/rheological.hpp>
 #include <silt/viscous_stage/implicit.hpp>
+#include <utility>
 #include <vector>
 
 #include "support/channel.hpp"
@@ -210,6 +211,29 @@ TEST_CASE("Picard iterations of the implicit viscous stage", "[viscous_stage][rh
   CHECK(lagged.viscous_solves().solves == 2 * lagged.steps());
 }
 
+namespace {
+/// The stiff channel (nu = 1e-3 m^2/s, F = 0.1 m/s^2) at a fixed step 100 x the explicit viscous
+/// bound, implicit, to steady state: the steady error and the largest speed over the peak.
+template <class... Policies>
+std::pair<double, double> stiff_implicit_run() {
+  constexpr double nu = 1e-3, force = 0.1;
+  const silt::test::Channel channel{gap, force, 20};
+  auto config = channel.config();
+  config.fixed_time_step = 100 * viscous_bound(channel.spacing(), nu);
+  const double peak = force * gap * gap / (8 * nu);
+  const double steady = 5 * gap * gap / nu;  // the slowest mode has decayed to e^-49
+  ChannelSolver<silt::viscosity::Laminar, silt::viscous_stage::Implicit, Policies...> solver(
+      config, channel.scene(), slow_sound(), silt::viscosity::Laminar{nu});
+  double max_speed = 0;
+  while (solver.time() < steady) {
+    solver.step();
+    for (const auto& v : std::as_const(solver).particles().template get<silt::field::Velocity>())
+      max_speed = std::max(max_speed, v.norm());
+  }
+  return {analytic_error(solver, channel, nu), max_speed / peak};
+}
+}  // namespace
+
 TEST_CASE("Implicit viscosity is stable and accurate at 100 times the explicit viscous step",
           "[viscous_stage][physics][stability]") {
   constexpr double nu = 1e-3, force = 0.1;
@@ -220,19 +244,18 @@ TEST_CASE("Implicit viscosity is stable and accurate at 100 times the explicit v
   const double peak = force * gap * gap / (8 * nu);
   const double steady = 5 * gap * gap / nu;  // the slowest mode has decayed to e^-49
 
-  ChannelSolver<silt::viscosity::Laminar, silt::viscous_stage::Implicit> solver(
-      config, channel.scene(), slow_sound(), silt::viscosity::Laminar{nu});
-  double max_speed = 0;
-  while (solver.time() < steady) {
-    solver.step();
-    for (const auto& v : solver.particles().get<silt::field::Velocity>())
-      max_speed = std::max(max_speed, v.norm());
-  }
-  const double error = analytic_error(solver, channel, nu);
-  INFO("step " << step << " s, " << solver.steps() << " steps: steady error " << error
-               << ", max speed " << max_speed / peak << " x the analytic peak");
+  const auto [error, max_speed] = stiff_implicit_run<>();
+  INFO("step " << step << " s: steady error " << error << ", max speed " << max_speed
+               << " x the analytic peak");
   CHECK(error < 0.02);
-  CHECK(max_speed < 1.02 * peak);
+  CHECK(max_speed < 1.02);
+  // The leapfrog integrator solves once per step, over the whole step (integrator/leapfrog.hpp).
+  const auto [leapfrog_error, leapfrog_max_speed] =
+      stiff_implicit_run<silt::integrator::Leapfrog>();
+  INFO("leapfrog: steady error " << leapfrog_error << ", max speed " << leapfrog_max_speed
+                                 << " x the analytic peak");
+  CHECK(leapfrog_error < 0.02);
+  CHECK(leapfrog_max_speed < 1.02);
 
   ChannelSolver<silt::viscosity::Laminar> explicit_solver(config, channel.scene(), slow_sound(),
                                                           silt::viscosity::Laminar{nu});

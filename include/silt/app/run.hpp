@@ -92,15 +92,16 @@ template <class Solver>
 ///
 /// The rates of the initial (or restored) state are evaluated first, so that frame 0 and the
 /// first measurement show its pressure, effective pressure, viscosity, strain and density
-/// rates rather than the zeros of fields no step has computed yet. That rewrites transient
-/// fields only (with boundary::Extrapolated also the walls' density, from the fluid, which the
-/// first step does again), so the run stays bit-identical: the same state_hash. With a
+/// rates rather than the zeros of fields no step has computed yet (a checkpoint of a
+/// composition whose integrator carries the rates restores them instead). That rewrites
+/// transient fields only (with boundary::Extrapolated also the walls' density, from the fluid,
+/// which the first step does again), so the run stays bit-identical: the same state_hash. With a
 /// distributed solver there is no halo outside a step, so frame 0's rates near the boxes'
 /// faces miss the other processes' neighbours; every process must call run().
 template <class Solver, class AfterStep>
 RunReport run(Solver& solver, const RunOptions& options, AfterStep&& after_step) {
   if (!options.restart.empty()) io::read_checkpoint(solver, options.restart);
-  solver.evaluate_rates();
+  if (!solver.rates_current()) solver.evaluate_rates();
   const auto& group = solver.decomposition();
   const std::string banner_text = banner(solver, options);  // on every process: it sums counts
   if (!options.quiet) {
@@ -182,6 +183,7 @@ template <class Solver>
       .set("processes", solver.decomposition().size())
       .set("steps", report.steps)
       .set("steps_this_run", report.steps_this_run)
+      .set("force_evaluations", solver.evaluations())
       .set("dx", options.dx)
       .set("threads", options.threads)
       .set("simulated_seconds", report.simulated_seconds)

@@ -28,7 +28,11 @@ namespace silt {
 /// positions with the velocities and every field of `System::integrated` (Velocity, Density and
 /// any a policy declares, see core/integrated.hpp) from its rate, with integrated_for_each; the
 /// start-of-step copies field::Start<F> are there for it. A scheme that keeps a copy of the start
-/// state may give `restore_start(system)`, the health guard's way back after a failed step.
+/// state may give `restore_start(system)`, the health guard's way back after a failed step. A
+/// scheme that begins a step with the rates of the last step's last evaluation declares
+/// `static constexpr bool carries_rates = true;` (the sort into cells then reorders every
+/// field, and checkpoints keep them all) and evaluates only where the system's
+/// rates_current() is false, taking rates_time_step() as the step otherwise.
 template <class I>
 concept IntegratorPolicy = std::is_same_v<typename I::family, family::integrator> &&
     requires(const I& i) {
@@ -63,6 +67,18 @@ void advance_from_start(Particles& p, std::size_t i, Scalar dt) {
     using F = decltype(f);
     p.template get<typename F::field>()[i] = p.template get<field::Start<typename F::field>>()[i] +
                                              dt * p.template get<typename F::rate>()[i];
+  });
+}
+
+/// Puts the positions and every integrated field back to their start-of-step copies
+/// (field::Start): restore_start of a scheme that keeps them for the whole step.
+template <class System>
+void restore_from_start(System& system) {
+  auto& p = system.particles();
+  p.template get<field::Position>() = p.template get<field::Start<field::Position>>();
+  integrated_for_each(typename System::integrated{}, [&](auto f) {
+    using F = decltype(f);
+    p.template get<typename F::field>() = p.template get<field::Start<typename F::field>>();
   });
 }
 

@@ -63,12 +63,7 @@ struct PredictorCorrector {
   /// guard's way back to the last good state after a failed step.
   template <class System>
   void restore_start(System& system) const {
-    auto& p = system.particles();
-    p.template get<field::Position>() = p.template get<field::Start<field::Position>>();
-    integrated_for_each(typename System::integrated{}, [&](auto f) {
-      using F = decltype(f);
-      p.template get<typename F::field>() = p.template get<field::Start<typename F::field>>();
-    });
+    restore_from_start(system);
   }
 
   void validate() const {}

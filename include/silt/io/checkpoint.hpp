@@ -71,7 +71,8 @@ class Reader {
 
 }  // namespace detail
 
-/// Hash of the persistent state (time, steps and every non-transient field), for summary.json:
+/// Hash of the persistent state (time, steps and every persistent field: Solver::persistent),
+/// for summary.json:
 /// two runs with equal hashes ended in bit-identical states. With a distributed decomposition
 /// it is the sum over the particles of each one's hash (combined over the processes), so that
 /// it depends on neither the storage order nor the number of processes.
@@ -87,14 +88,15 @@ template <class Solver>
     for (std::size_t i = 0; i < particles.size(); ++i) {
       std::uint64_t one = hash;
       particles.for_each_field([&](auto tag, const auto& column) {
-        if constexpr (!decltype(tag)::transient) one = fnv1a(&column[i], sizeof(column[i]), one);
+        if constexpr (Solver::template persistent<decltype(tag)>)
+          one = fnv1a(&column[i], sizeof(column[i]), one);
       });
       sum += one;
     }
     return solver.decomposition().sum(sum);
   } else {
     particles.for_each_field([&](auto tag, const auto& column) {
-      if constexpr (!decltype(tag)::transient)
+      if constexpr (Solver::template persistent<decltype(tag)>)
         hash = fnv1a(column.data(), column.size() * sizeof(column[0]), hash);
     });
     return hash;
@@ -110,8 +112,10 @@ inline constexpr std::string_view pieces_header = "silt checkpoint pieces ";
 }  // namespace detail
 
 /// Writes the solver's persistent state to `path` atomically: magic, version, dimension,
-/// scalar size, particle count, time, steps, then each non-transient field (name, element size,
-/// bytes), then an FNV-1a checksum of everything before it.
+/// scalar size, particle count, time, steps, where the integrator carries the rates from step
+/// to step (Solver::carries_rates) the step they bound, then each persistent field
+/// (Solver::persistent: name, element size, bytes), then an FNV-1a checksum of everything
+/// before it.
 template <class Solver>
 void write_checkpoint_file(const Solver& solver, const std::filesystem::path& path) {
   std::string out(detail::checkpoint_magic, sizeof detail::checkpoint_magic);
@@ -121,9 +125,11 @@ void write_checkpoint_file(const Solver& solver, const std::filesystem::path& pa
   detail::append_raw(out, static_cast<std::uint64_t>(solver.size()));
   detail::append_raw(out, solver.time());
   detail::append_raw(out, static_cast<std::uint64_t>(solver.steps()));
+  if constexpr (Solver::carries_rates)
+    detail::append_raw(out, solver.rates_current() ? double(solver.rates_time_step()) : 0.0);
   solver.particles().for_each_field([&](auto tag, const auto& column) {
     using Tag = decltype(tag);
-    if constexpr (!Tag::transient) {
+    if constexpr (Solver::template persistent<Tag>) {
       const std::string_view name = Tag::name;
       detail::append_raw(out, static_cast<std::uint32_t>(name.size()));
       out.append(name);
@@ -160,6 +166,7 @@ struct CheckpointState {
   Particles particles;
   double time = 0;
   std::uint64_t steps = 0;
+  double carried_step = 0;  ///< the step the carried rates bound (0: none)
 };
 
 /// Reads one checkpoint file of `solver`'s composition; with `whole`, one holding the scene's
@@ -197,12 +204,14 @@ CheckpointState<typename Solver::Particles> read_checkpoint_file(const Solver& s
     fail("holds another number of particles than this scene");
   const auto time = reader.read<double>();
   const auto steps = reader.read<std::uint64_t>();
+  double carried_step = 0;
+  if constexpr (Solver::carries_rates) carried_step = reader.read<double>();
 
   auto restored = solver.particles();  // a copy: the solver changes only if everything reads
   restored.resize(static_cast<std::size_t>(count));  // fewer where open faces removed some
   restored.for_each_field([&](auto tag, auto& column) {
     using Tag = decltype(tag);
-    if constexpr (!Tag::transient) {
+    if constexpr (Solver::template persistent<Tag>) {
       const auto name_size = reader.read<std::uint32_t>();
       if (std::string_view(reader.take(name_size), name_size) != Tag::name ||
           reader.read<std::uint32_t>() != sizeof(column[0]))
@@ -212,7 +221,7 @@ CheckpointState<typename Solver::Particles> read_checkpoint_file(const Solver& s
     }
   });
   if (reader.offset() != body) fail("has data past its last field");
-  return {std::move(restored), time, steps};
+  return {std::move(restored), time, steps, carried_step};
 }
 
 /// The number of pieces a distributed checkpoint's list at `path` names.
@@ -252,6 +261,7 @@ void read_checkpoint(Solver& solver, const std::filesystem::path& path) {
         if (first) {
           state.time = piece.time;
           state.steps = piece.steps;
+          state.carried_step = piece.carried_step;
           state.particles.resize(0);
           first = false;
         } else if (piece.time != state.time || piece.steps != state.steps) {
@@ -270,12 +280,13 @@ void read_checkpoint(Solver& solver, const std::filesystem::path& path) {
     // Processes that read no piece take the time and step of the others.
     state.time = group.max(state.time);
     state.steps = group.max(state.steps);
+    state.carried_step = group.max(state.carried_step);
     solver.restore_state(std::move(state.particles), state.time,
-                         static_cast<std::size_t>(state.steps));
+                         static_cast<std::size_t>(state.steps), state.carried_step);
   } else {
     auto state = detail::read_checkpoint_file(solver, path, true);
     solver.restore_state(std::move(state.particles), state.time,
-                         static_cast<std::size_t>(state.steps));
+                         static_cast<std::size_t>(state.steps), state.carried_step);
   }
 }
 

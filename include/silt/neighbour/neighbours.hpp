@@ -32,13 +32,17 @@ class Neighbours {
   using VecT = Vec<Dim, Scalar>;
   using Grid = CellList<Dim, Scalar>;
 
-  /// `skin`: the list's skin as a fraction of the support radius (unused without a list).
-  Neighbours(const typename Grid::Config& grid, Scalar skin) : cells_(grid), skin_(skin) {}
+  /// `skin`: the list's skin as a fraction of the support radius (unused without a list);
+  /// `sort_transient`: the sort reorders the transient fields too (an integrator that carries
+  /// the rates of one step into the next, integrator::Leapfrog, needs it).
+  Neighbours(const typename Grid::Config& grid, Scalar skin, bool sort_transient = false)
+      : cells_(grid), skin_(skin), sort_transient_(sort_transient) {}
 
   /// Sorts the particles into cells by their positions: every field that is not transient is
-  /// reordered, the transient ones resized; then fills the list (where WithList). Within a cell
-  /// the particles keep the order they came in, or with `by_id` go in field::Id order, so that
-  /// the order depends only on which particles a cell holds (distributed::Mpi needs this).
+  /// reordered, the transient ones resized (reordered too with `sort_transient`); then fills
+  /// the list (where WithList). Within a cell the particles keep the order they came in, or
+  /// with `by_id` go in field::Id order, so that the order depends only on which particles a
+  /// cell holds (distributed::Mpi needs this).
   template <class Particles>
   void sort_particles(Particles& particles, bool by_id = false) {
     const auto& x = particles.template get<silt::field::Position>();
@@ -48,7 +52,7 @@ class Neighbours {
       cells_.order_within_cells(order_, [&](Index p) { return id[p]; });
     }
     particles.for_each_field([&](auto tag, auto& column) {
-      if constexpr (!decltype(tag)::transient)
+      if (!decltype(tag)::transient || sort_transient_)
         apply_permutation(column, std::span<const Index>(order_), buffer_);
       else
         column.resize(order_.size());
@@ -127,6 +131,7 @@ class Neighbours {
   struct NoList {};
   Grid cells_;
   Scalar skin_;
+  bool sort_transient_;
   [[no_unique_address]] std::conditional_t<WithList, VerletList<Dim, Scalar>, NoList> list_;
   std::vector<Index> order_;
   PermutationBuffer buffer_;

@@ -88,6 +88,17 @@ class Solver {
   /// distributed::Mpi): particles() is then this process's part and, during a step, its halo.
   static constexpr bool distributed = Decomposition::distributed;
 
+  /// Whether the integrator uses the rates of one step's last evaluation in the next step
+  /// (`static constexpr bool carries_rates = true;`, integrator::Leapfrog): the sort of the
+  /// particles into cells then reorders every field, the transient ones too, and every field
+  /// is persistent.
+  static constexpr bool carries_rates = requires { requires Integrator::carries_rates; };
+  /// Whether field Tag is part of the state a checkpoint keeps and state_hash covers: every
+  /// field that is not transient, and every field where the integrator carries the rates (the
+  /// rates, and what the evaluation that gave them computed, are then state too).
+  template <class Tag>
+  static constexpr bool persistent = !Tag::transient || carries_rates;
+
   /// Whether this composition stores particle field Tag.
   template <class Tag>
   static constexpr bool has_field = Particles::template has<Tag>;
@@ -104,7 +115,7 @@ class Solver {
       : config_(config),
         kernel_(checked_smoothing_length(config)),
         neighbours_(detail::solver_grid<Scalar>(config, scene, Kernel::support_in_h),
-                    static_cast<Scalar>(config.neighbour_skin)) {
+                    static_cast<Scalar>(config.neighbour_skin), carries_rates) {
     (assign(given), ...);
     for_each_policy([](const auto& policy) { policy.validate(); });
     detail::load_scene(particles_, scene, config_, domain(), materials_);
@@ -115,7 +126,7 @@ class Solver {
   }
 
   /// Whether a failed step() leaves the solver at the state that step started from (the
-  /// integrator keeps a copy of it, as PredictorCorrector does).
+  /// integrator keeps a copy of it, as PredictorCorrector and Leapfrog do).
   static constexpr bool restores_last_good_state = requires(const Integrator& i, Solver& s) {
     i.restore_start(s);
   };
@@ -130,6 +141,11 @@ class Solver {
     const double start_time = time_;
     const std::size_t start_steps = steps_;
     Scalar dt = 0;
+    stepping_ = true;
+    struct EndOfStep {
+      bool& stepping;
+      ~EndOfStep() { stepping = false; }
+    } end_of_step{stepping_};
     try {
       dt = integrator_.advance(*this);  // an implicit viscous solve may fail inside
       decomposition_.drop_halo(particles_);
@@ -140,6 +156,7 @@ class Solver {
           [&] { detail::check_step(particles_, domain(), config_, steps_, time_, dt); });
     } catch (const SimulationError& error) {
       decomposition_.drop_halo(particles_);
+      rates_current_ = false;
       if constexpr (restores_last_good_state) {
         integrator_.restore_start(*this);
         time_ = start_time;
@@ -173,17 +190,21 @@ class Solver {
 
   /// Replaces the particle state, the time and the step count (restart from a checkpoint, see
   /// io::read_checkpoint). The particles are the scene's, less those an open face has removed:
-  /// without open faces the count must not change.
+  /// without open faces the count must not change. Where the integrator carries the rates
+  /// (carries_rates), `carried_step` > 0 says the particles' rate fields are those of their
+  /// state, bounding that step (the next step then does not evaluate them again).
   /// With a distributed decomposition each process passes any part of the particles (the
   /// counts are checked over all processes) and they go to their boxes' processes; every
   /// process must call it.
-  void restore_state(Particles particles, double time, std::size_t steps) {
+  void restore_state(Particles particles, double time, std::size_t steps, double carried_step = 0) {
     const std::size_t count = decomposition_.sum(particles.size());
     if (count > scene_count_ || (count != scene_count_ && !config_.has_open_faces()))
       throw std::invalid_argument(
           "restore_state: the particle count differs from the scene's (fewer only where open "
           "faces removed some)");
     particles_ = std::move(particles);
+    rates_current_ = carries_rates && carried_step > 0;
+    rates_time_step_ = static_cast<Scalar>(carried_step);
     time_ = time;
     steps_ = steps;
     decomposition_.readopt(particles_, neighbours_);
@@ -215,8 +236,25 @@ class Solver {
     }
     const Scalar force_dt = detail::force_pass(*this);
     const Scalar dt = decomposition_.min(detail::policy_rates(*this, policies(), force_dt));
-    return config_.fixed_time_step > 0 ? static_cast<Scalar>(config_.fixed_time_step) : dt;
+    rates_time_step_ =
+        config_.fixed_time_step > 0 ? static_cast<Scalar>(config_.fixed_time_step) : dt;
+    // Outside a step a distributed solver has no halo: its sums there lack the neighbours on
+    // other processes.
+    rates_current_ = !distributed || stepping_;
+    ++evaluations_;
+    return rates_time_step_;
   }
+  /// Whether the rate fields and rates_time_step() are those of the current state: set by
+  /// evaluate_rates() (with a distributed decomposition, only inside step(), where the halo is
+  /// there), cleared by access to particles() through a non-const solver outside step(), by
+  /// restore_state() and by a failed step. An integrator that reuses the last
+  /// evaluation (integrator::Leapfrog) evaluates again where it is false.
+  [[nodiscard]] bool rates_current() const { return rates_current_; }
+  /// The step the last evaluate_rates() returned.
+  [[nodiscard]] Scalar rates_time_step() const { return rates_time_step_; }
+  /// evaluate_rates() calls so far: force evaluations, two per step for PredictorCorrector and
+  /// Symplectic, one for Leapfrog.
+  [[nodiscard]] std::size_t evaluations() const { return evaluations_; }
   /// With a distributed decomposition: shares the particles among the processes now, each
   /// keeping its box's (the first step() or evaluate_rates() does it otherwise). Until then
   /// every process holds the whole scene, so that initialise_hydrostatic(), initialise_at_rest()
@@ -253,7 +291,12 @@ class Solver {
 
   // --- Access ---------------------------------------------------------------------------
 
-  [[nodiscard]] Particles& particles() { return particles_; }
+  /// Outside step() this marks the rates as not current (rates_current()): read through a const
+  /// solver (std::as_const) to keep them.
+  [[nodiscard]] Particles& particles() {
+    if (!stepping_) rates_current_ = false;
+    return particles_;
+  }
   [[nodiscard]] const Particles& particles() const { return particles_; }
   [[nodiscard]] std::size_t size() const { return particles_.size(); }
   [[nodiscard]] std::size_t fluid_count() const { return fluid_count_; }
@@ -391,6 +434,10 @@ class Solver {
   double time_ = 0.0;
   std::size_t steps_ = 0;
   Scalar last_dt_ = 0;
+  bool stepping_ = false;       ///< inside step()
+  bool rates_current_ = false;  ///< rates_current()
+  Scalar rates_time_step_ = 0;  ///< rates_time_step()
+  std::size_t evaluations_ = 0;
 };
 
 }  // namespace silt

@@ -47,7 +47,8 @@ namespace silt::viscous_stage {
 /// Where it sits: PredictorCorrector solves after the predictor's velocity update (dt/2) and
 /// after the corrector's (dt), each before positions move; positions then advance with the
 /// mean of the start and solved velocities. Symplectic solves after each of its velocity
-/// updates (dt/2, then dt), before the positions that use the new velocity.
+/// updates (dt/2, then dt), before the positions that use the new velocity. Leapfrog solves
+/// once per step (dt), on its predicted velocity, before positions move.
 ///
 /// `explicit_below` > 0 splits the pairs (for per-particle viscosities, a rheology: the
 /// field::DynamicViscosity the gradient pass sets): a pair whose smaller viscosity
