@@ -9,7 +9,6 @@
 #include <silt/core/fields.hpp>
 #include <silt/core/parallel.hpp>
 #include <silt/integrator/concept.hpp>
-#include <type_traits>
 
 namespace silt::integrator {
 
@@ -45,7 +44,7 @@ struct Leapfrog {
     auto& p = system.particles();
     auto& x = p.template get<field::Position>();
     auto& x0 = p.template get<field::Start<field::Position>>();
-    const auto& v = p.template get<field::Velocity>();
+    auto& v = p.template get<field::Velocity>();
     const auto& v0 = p.template get<field::Start<field::Velocity>>();
     const auto n = static_cast<std::int64_t>(p.size());
 
@@ -64,10 +63,9 @@ struct Leapfrog {
         auto& value = p.template get<typename F::field>();
         value[i] = Scalar(0.5) * (p.template get<field::Start<typename F::field>>()[i] + value[i]) +
                    half * p.template get<typename F::rate>()[i];
-        if constexpr (System::implicit_viscosity &&
-                      std::is_same_v<typename F::field, field::Velocity>)
-          value[i] += half * p.template get<field::ViscousAcceleration>()[i];
       });
+      if constexpr (System::implicit_viscosity)  // the solve's share of v^{n+1}
+        v[i] += half * p.template get<field::ViscousAcceleration>()[i];
     });
     system.end_stage();  // the boundary policy's density correction of phi^{n+1}
     return dt;
