@@ -13,7 +13,8 @@
 // - The split at explicit_below (Bingham, as above): the same 1% against the explicit term.
 // - Stiff: nu = 1e-3 m^2/s, F = 0.1 m/s^2, fixed step 100 x the explicit bound. The implicit
 //   steady profile matches the analytic one within 2% and the speed never exceeds the analytic
-//   peak by more than 2% (no growth); the explicit scheme at that step grows past 10 x the
+//   peak by more than 2% (no growth), with predictor-corrector and with leapfrog (one solve per
+//   step); the explicit scheme at that step grows past 10 x the
 //   peak (measured 6e10 x within 160 steps; it is stable up to 4 x the bound).
 // - Adaptive step: with the implicit stage the solver's step is the CFL bound, above 10 x
 //   the explicit viscous bound here.
