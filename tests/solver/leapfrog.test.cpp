@@ -19,7 +19,11 @@
 #include <utility>
 #include <vector>
 
+#include "water_dam_break/water_dam_break.hpp"
+
 namespace {
+
+using silt::examples::WaterDamBreak;  // its front(): the rightmost fluid particle + dx/2
 
 constexpr double dx = 0.02, column = 0.2, g = 9.81;
 
@@ -68,17 +72,6 @@ double rms_difference(const std::vector<silt::Vec<2, double>>& a,
   double sum = 0;
   for (std::size_t k = 0; k < a.size(); ++k) sum += (a[k] - b[k]).squaredNorm();
   return std::sqrt(sum / static_cast<double>(a.size()));
-}
-
-template <class S>
-double front(const S& solver) {
-  const auto& p = solver.particles();
-  const auto& x = p.template get<silt::field::Position>();
-  const auto& kind = p.template get<silt::field::ParticleKind>();
-  double tip = 0;
-  for (std::size_t i = 0; i < p.size(); ++i)
-    if (kind[i] == silt::field::Kind::fluid) tip = std::max(tip, x[i][0]);
-  return tip;
 }
 
 }  // namespace
@@ -143,7 +136,8 @@ TEST_CASE("Leapfrog's carried rates follow the particles through the sort", "[in
 
   auto predictor_corrector = dam_break<Tank<>>();
   while (predictor_corrector.time() < solver.time()) predictor_corrector.step();
-  INFO("front at " << solver.time() << " s: Leapfrog " << front(solver) << " m, PredictorCorrector "
-                   << front(predictor_corrector) << " m");
-  CHECK(std::abs(front(solver) - front(predictor_corrector)) < dx);
+  INFO("front at " << solver.time() << " s: Leapfrog " << WaterDamBreak::front(solver)
+                   << " m, PredictorCorrector " << WaterDamBreak::front(predictor_corrector)
+                   << " m");
+  CHECK(std::abs(WaterDamBreak::front(solver) - WaterDamBreak::front(predictor_corrector)) < dx);
 }

@@ -119,6 +119,23 @@ struct Start {
   static constexpr bool output = false;
   static constexpr bool transient = true;
 };
+/// Whether Tag is a start-of-step copy (Start<...>): scratch that an integrator writes before
+/// it reads it within a step.
+template <class Tag>
+inline constexpr bool is_start_copy_v = false;
+template <class Tag>
+inline constexpr bool is_start_copy_v<Start<Tag>> = true;
+
+/// Whether field Tag holds state from one step to the next: every field that is not transient
+/// and, where the integrator carries the rates into the next step (`rates_carried`), every
+/// field but the start-of-step copies (the rates, and what the evaluation that gave them
+/// computed, are state then). Such fields are sorted with the particles, checkpointed and
+/// hashed.
+template <class Tag>
+[[nodiscard]] constexpr bool kept_between_steps(bool rates_carried) {
+  return !Tag::transient || (rates_carried && !is_start_copy_v<Tag>);
+}
+
 /// Unit wall normal of a boundary particle, pointing into the fluid (repulsive walls).
 struct WallNormal {
   template <int Dim, class Scalar>

@@ -33,14 +33,14 @@ class Neighbours {
   using Grid = CellList<Dim, Scalar>;
 
   /// `skin`: the list's skin as a fraction of the support radius (unused without a list);
-  /// `sort_transient`: the sort reorders the transient fields too (an integrator that carries
-  /// the rates of one step into the next, integrator::Leapfrog, needs it).
-  Neighbours(const typename Grid::Config& grid, Scalar skin, bool sort_transient = false)
-      : cells_(grid), skin_(skin), sort_transient_(sort_transient) {}
+  /// `rates_carried`: the integrator carries the rates of one step into the next
+  /// (integrator::Leapfrog), so that the sort reorders them too (field::kept_between_steps).
+  Neighbours(const typename Grid::Config& grid, Scalar skin, bool rates_carried = false)
+      : cells_(grid), skin_(skin), rates_carried_(rates_carried) {}
 
-  /// Sorts the particles into cells by their positions: every field that is not transient is
-  /// reordered, the transient ones resized (reordered too with `sort_transient`); then fills
-  /// the list (where WithList). Within a cell the particles keep the order they came in, or
+  /// Sorts the particles into cells by their positions: every field kept between steps
+  /// (field::kept_between_steps) is reordered, the others resized; then fills the list (where
+  /// WithList). Within a cell the particles keep the order they came in, or
   /// with `by_id` go in field::Id order, so that the order depends only on which particles a
   /// cell holds (distributed::Mpi needs this).
   template <class Particles>
@@ -52,7 +52,7 @@ class Neighbours {
       cells_.order_within_cells(order_, [&](Index p) { return id[p]; });
     }
     particles.for_each_field([&](auto tag, auto& column) {
-      if (!decltype(tag)::transient || sort_transient_)
+      if (silt::field::kept_between_steps<decltype(tag)>(rates_carried_))
         apply_permutation(column, std::span<const Index>(order_), buffer_);
       else
         column.resize(order_.size());
@@ -131,7 +131,7 @@ class Neighbours {
   struct NoList {};
   Grid cells_;
   Scalar skin_;
-  bool sort_transient_;
+  bool rates_carried_;
   [[no_unique_address]] std::conditional_t<WithList, VerletList<Dim, Scalar>, NoList> list_;
   std::vector<Index> order_;
   PermutationBuffer buffer_;

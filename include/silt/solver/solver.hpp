@@ -89,15 +89,13 @@ class Solver {
   static constexpr bool distributed = Decomposition::distributed;
 
   /// Whether the integrator uses the rates of one step's last evaluation in the next step
-  /// (`static constexpr bool carries_rates = true;`, integrator::Leapfrog): the sort of the
-  /// particles into cells then reorders every field, the transient ones too, and every field
-  /// is persistent.
+  /// (`static constexpr bool carries_rates = true;`, integrator::Leapfrog): the transient
+  /// fields but the start-of-step copies are then persistent too.
   static constexpr bool carries_rates = requires { requires Integrator::carries_rates; };
-  /// Whether field Tag is part of the state a checkpoint keeps and state_hash covers: every
-  /// field that is not transient, and every field where the integrator carries the rates (the
-  /// rates, and what the evaluation that gave them computed, are then state too).
+  /// Whether field Tag is part of the state the sort into cells reorders, a checkpoint keeps
+  /// and state_hash covers (field::kept_between_steps).
   template <class Tag>
-  static constexpr bool persistent = !Tag::transient || carries_rates;
+  static constexpr bool persistent = field::kept_between_steps<Tag>(carries_rates);
 
   /// Whether this composition stores particle field Tag.
   template <class Tag>
