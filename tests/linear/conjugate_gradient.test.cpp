@@ -5,8 +5,10 @@
 // error is at most the condition number, about 200, times the residual); a solve capped below
 // the iterations it needs reports failure; a zero right-hand side gives zero; and the blocked
 // sums give the same bits on 1 and 2 threads where a plain per-thread reduction does not.
+#include <algorithm>
 #include <catch2/catch.hpp>
 #include <cmath>
+#include <limits>
 #include <silt/core/parallel.hpp>
 #include <silt/linear/conjugate_gradient.hpp>
 #include <span>
@@ -131,4 +133,72 @@ TEST_CASE("Blocked sums do not depend on the thread count", "[viscous_stage][par
                   << " / " << plain_two);
   CHECK(blocked_one == blocked_two);  // bitwise
   CHECK(plain_one != plain_two);      // the control: order matters for these terms
+}
+
+// A solve over linear::RowSubset: the chain Laplacian of the first test over the rows with
+// (i / 37) % 3 != 1 (runs that cross the blocks of the sums), the other rows a diagonal alone
+// with a zero right-hand side, as a wall's in the viscous stage. Over the subset the CG must not
+// touch the other rows (they hold NaN, which would spread into every sum) and must give the
+// full solve's coupled rows to the bit, since the rows left out add exact zeros there.
+TEST_CASE("Conjugate gradient over a row subset is the full solve on those rows",
+          "[viscous_stage]") {
+  const std::size_t n = 600;
+  const double mass = 1.0, stiffness = 50.0;
+  std::vector<bool> coupled(n);
+  std::vector<std::size_t> previous(n, n), next(n, n);
+  std::size_t last = n;
+  for (std::size_t i = 0; i < n; ++i) {
+    coupled[i] = (i / 37) % 3 != 1;
+    if (!coupled[i]) continue;
+    if (last < n) {
+      previous[i] = last;
+      next[last] = i;
+    }
+    last = i;
+  }
+  std::vector<double> diagonal(n);
+  std::vector<Vec2> b(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    diagonal[i] = coupled[i] ? mass + 2 * stiffness : 1.0;
+    b[i] = coupled[i] ? Vec2(std::sin(0.1 * static_cast<double>(i)), 1.0) : Vec2::Zero();
+  }
+  const auto apply = [&](std::span<const Vec2> in, std::span<Vec2> out, std::int64_t first,
+                         std::int64_t end) {
+    for (auto i = static_cast<std::size_t>(first); i < static_cast<std::size_t>(end); ++i) {
+      Vec2 sum = diagonal[i] * in[i];
+      if (previous[i] < n) sum -= stiffness * in[previous[i]];
+      if (next[i] < n) sum -= stiffness * in[next[i]];
+      out[i] = sum;
+    }
+  };
+  silt::linear::CgWorkspace<2, double> work;
+  std::vector<Vec2> full(n, Vec2::Zero());
+  const auto full_report = silt::linear::conjugate_gradient<2, double>(
+      apply, std::span<const double>(diagonal), std::span<const Vec2>(b), std::span<Vec2>(full),
+      1e-12, 1000, work);
+  REQUIRE(full_report.converged);
+
+  silt::linear::RowSubset rows;
+  rows.assign(static_cast<std::int64_t>(n), [&](std::int64_t i) { return coupled[i]; });
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  std::vector<Vec2> subset(n);
+  for (std::size_t i = 0; i < n; ++i) subset[i] = coupled[i] ? Vec2::Zero() : Vec2(nan, nan);
+  silt::linear::CgWorkspace<2, double> subset_work;
+  const auto report = silt::linear::conjugate_gradient<2, double>(
+      apply, std::span<const double>(diagonal), std::span<const Vec2>(b), std::span<Vec2>(subset),
+      1e-12, 1000, subset_work, rows);
+  INFO(report.iterations << " iterations against " << full_report.iterations << " in full");
+  CHECK(report.converged);
+  CHECK(report.iterations == full_report.iterations);
+  std::size_t same = 0, untouched = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (coupled[i])
+      same += subset[i] == full[i];
+    else
+      untouched += std::isnan(subset[i][0]) && std::isnan(subset[i][1]);
+  }
+  const auto coupled_count =
+      static_cast<std::size_t>(std::count(coupled.begin(), coupled.end(), true));
+  CHECK(same == coupled_count);
+  CHECK(untouched == n - coupled_count);
 }

@@ -1,8 +1,9 @@
 // SPDX-License-Identifier: MIT
 // VerletList against CellList: while valid() it must hand every pass exactly what a scan of
 // the cells gives (the same neighbours, in the same order, with the same bits of r_ij and
-// r_sq), also after the particles have moved within half the skin; beyond that valid() must
-// say so. Exactness is the contract: the solver's results must not depend on the list.
+// r_sq), for all neighbours and for the later ones (j > i) of the symmetric passes, also after
+// the particles have moved within half the skin; beyond that valid() must say so. Exactness is the
+// contract: the solver's results must not depend on the list.
 #include <array>
 #include <catch2/catch.hpp>
 #include <cmath>
@@ -98,6 +99,17 @@ struct Setup {
       list.for_each_neighbour(i, std::span<const Vec<Dim, Scalar>>(x), f);
     });
   }
+  /// The same for the neighbours j > i only (the traversal of the symmetric passes).
+  std::vector<unsigned char> later_from_cells() const {
+    return record<Dim, Scalar>(x.size(), [&](Index i, auto&& f) {
+      cells.for_each_later_neighbour(i, std::span<const Vec<Dim, Scalar>>(x), f);
+    });
+  }
+  std::vector<unsigned char> later_from_list(const VerletList<Dim, Scalar>& list) const {
+    return record<Dim, Scalar>(x.size(), [&](Index i, auto&& f) {
+      list.for_each_later_neighbour(i, std::span<const Vec<Dim, Scalar>>(x), f);
+    });
+  }
 };
 
 /// Whether two recordings agree; if not, says at which byte (a vector of bytes would flood
@@ -136,6 +148,9 @@ TEMPLATE_TEST_CASE("VerletList visits exactly what CellList visits, also after s
       REQUIRE(expected.size() > 0);
       CHECK(list.valid(std::span<const Vec<Dim, Scalar>>(setup.x)));
       CHECK(same_visits(setup.from_list(list), expected));
+      const auto expected_later = setup.later_from_cells();
+      CHECK(expected_later.size() * 2 == expected.size());  // each pair once
+      CHECK(same_visits(setup.later_from_list(list), expected_later));
       if (skin == Scalar(0)) continue;
       // Every particle moves by just under skin / 2: pairs enter and leave the support, the
       // list stays valid and still agrees with a scan of the same cells.
@@ -153,6 +168,7 @@ TEMPLATE_TEST_CASE("VerletList visits exactly what CellList visits, also after s
       CHECK(pairs_changed);  // pairs came and went: the check below has teeth
       REQUIRE(list.valid(std::span<const Vec<Dim, Scalar>>(setup.x)));
       CHECK(same_visits(setup.from_list(list), moved));
+      CHECK(same_visits(setup.later_from_list(list), setup.later_from_cells()));
       // One particle beyond skin / 2: the list no longer vouches for itself.
       setup.x[3] = original[3];
       setup.x[3][0] += Scalar(0.51) * skin;

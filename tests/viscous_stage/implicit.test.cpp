@@ -178,6 +178,15 @@ TEST_CASE("Implicit and explicit viscosity agree on Bingham Poiseuille flow",
   CHECK(split_difference < 0.01);
   CHECK(below > 0);  // both parts of the split take part
   CHECK(above > 0);
+  // A particle below the split keeps v* exactly: no viscous acceleration from the solve, even
+  // where it was above the split at an earlier solve (a warm start from that solve's a_v left a
+  // remainder of it there).
+  const auto& a_viscous = p.get<silt::field::ViscousAcceleration>();
+  std::size_t below_with_solve_acceleration = 0;
+  for (std::size_t i = 0; i < p.size(); ++i)
+    if (kind[i] == silt::field::Kind::fluid && eta[i] < split.explicit_below)
+      below_with_solve_acceleration += a_viscous[i] != silt::Vec<2, double>::Zero();
+  CHECK(below_with_solve_acceleration == 0);
   // The step keeps the explicit bound of the split's pairs, eta below 2 explicit_below.
   CHECK(split.explicit_kinematic_viscosity(split_solver) == Approx(2 * split.explicit_below / rho));
 

@@ -205,6 +205,11 @@ class Mpi {
       for (const Sums& sums : partial) total += sums;
       return total;
     }
+    /// body(i) for every row i in [0, n), the halo's included (exchange refreshes them).
+    template <class Body>
+    void for_each(std::int64_t n, const Body& body) const {
+      parallel::for_each(n, body);
+    }
     template <class T>
     void exchange(std::span<T> values) const {
       mpi_.update_vector(values);

@@ -49,8 +49,79 @@ struct AllRows {
   [[nodiscard]] Sums sum(std::int64_t n, std::vector<Sums>& partial, const Body& body) const {
     return detail::blocked_sum(n, partial, body);
   }
+  /// body(i) for every row i in [0, n), in parallel.
+  template <class Body>
+  void for_each(std::int64_t n, const Body& body) const {
+    parallel::for_each(n, body);
+  }
   template <class T>
   void exchange(std::span<T> /*values*/) const {}
+};
+
+/// Some of the rows on one process, for a solve over the rows that the matrix couples where
+/// the others (a diagonal alone, to which no row refers) are solved by the caller and left as
+/// they are. Sums are formed per block of detail::sum_block rows, as detail::blocked_sum forms
+/// them (the rows left out add nothing, so where their terms are zero the sums are AllRows' to
+/// the bit), and added in block order: the result does not depend on the thread count. Kept
+/// by the caller between solves, so that a warm refill does not allocate.
+class RowSubset {
+ public:
+  /// The rows i of [0, n) with in_subset(i).
+  template <class Predicate>
+  void assign(std::int64_t n, const Predicate& in_subset) {
+    runs_.clear();
+    block_start_.clear();
+    for (std::int64_t first = 0; first < n; first += detail::sum_block) {
+      const std::int64_t last = std::min(n, first + detail::sum_block);
+      const std::size_t runs_before = runs_.size();
+      for (std::int64_t i = first; i < last; ++i) {
+        if (!in_subset(i)) continue;
+        if (runs_.size() > runs_before && runs_.back().last == i)
+          ++runs_.back().last;
+        else
+          runs_.push_back({i, i + 1});
+      }
+      if (runs_.size() > runs_before) block_start_.push_back(runs_before);
+    }
+    block_start_.push_back(runs_.size());
+  }
+  template <class Sums, class Body>
+  [[nodiscard]] Sums sum(std::int64_t /*n*/, std::vector<Sums>& partial, const Body& body) const {
+    partial.resize(block_count());
+    parallel::for_each(static_cast<std::int64_t>(block_count()), [&](std::int64_t b) {
+      Sums sum = Sums::Zero();
+      for_runs(b, [&](const Run& run) { body(run.first, run.last, sum); });
+      partial[static_cast<std::size_t>(b)] = sum;
+    });
+    Sums total = Sums::Zero();
+    for (const Sums& sum : partial) total += sum;
+    return total;
+  }
+  /// body(i) for every row i of the subset, in parallel.
+  template <class Body>
+  void for_each(std::int64_t /*n*/, const Body& body) const {
+    parallel::for_each(static_cast<std::int64_t>(block_count()), [&](std::int64_t b) {
+      for_runs(b, [&](const Run& run) {
+        for (std::int64_t i = run.first; i < run.last; ++i) body(i);
+      });
+    });
+  }
+  template <class T>
+  void exchange(std::span<T> /*values*/) const {}
+
+ private:
+  /// Consecutive rows [first, last) of the subset, within one block.
+  struct Run {
+    std::int64_t first, last;
+  };
+  [[nodiscard]] std::size_t block_count() const { return block_start_.size() - 1; }
+  template <class F>
+  void for_runs(std::int64_t b, const F& f) const {
+    const auto k = static_cast<std::size_t>(b);
+    for (std::size_t r = block_start_[k]; r < block_start_[k + 1]; ++r) f(runs_[r]);
+  }
+  std::vector<Run> runs_;
+  std::vector<std::size_t> block_start_{0};  ///< the runs of block b: [start[b], start[b + 1])
 };
 
 /// The rows of a solve over the particles of `system` (a Solver): its decomposition's where
@@ -84,8 +155,10 @@ struct CgWorkspace {
 /// initial guess. Stops when ||b - A x|| <= tolerance ||b|| (norms over every particle and
 /// component), after max_iterations, or at a non-finite residual.
 ///
-/// `rows` (AllRows by default) says which rows the sums cover and refreshes x and the direction
-/// on other processes' rows before each product (distributed::Mpi::CellRows).
+/// `rows` (AllRows by default) says which rows the sums and updates cover (RowSubset: the
+/// others are left as they enter, and the norms, the tolerance's included, are over the subset)
+/// and refreshes x and the direction on other processes' rows before each product
+/// (distributed::Mpi::CellRows).
 ///
 /// Each iteration makes three parallel loops over blocks of detail::sum_block rows: the
 /// product with its dot product p . A p; the updates of x, r and z with r . z and r . r; the
@@ -132,7 +205,7 @@ SolveReport conjugate_gradient(const Apply& apply, std::span<const Scalar> diago
   SolveReport report;
   const double b_norm = std::sqrt(Sum(start.col(0)).sum());
   if (b_norm == 0) {  // the solution is zero
-    std::fill(x.begin(), x.end(), VecType::Zero());
+    rows.for_each(n, [&](std::int64_t i) { x[i].setZero(); });
     report.converged = true;
     return report;
   }
@@ -145,7 +218,7 @@ SolveReport conjugate_gradient(const Apply& apply, std::span<const Scalar> diago
     if (report.converged || report.iterations >= max_iterations || !std::isfinite(report.residual))
       return report;
     if (report.iterations > 0)  // the new direction (the first is z)
-      parallel::for_each(n, [&](std::int64_t i) { p[i] = z[i] + beta.cwiseProduct(p[i]); });
+      rows.for_each(n, [&](std::int64_t i) { p[i] = z[i] + beta.cwiseProduct(p[i]); });
     ++report.iterations;
     rows.exchange(std::span<VecType>(p));
     const Sum pq = rows.sum(n, work.partial,

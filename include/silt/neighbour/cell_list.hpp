@@ -191,9 +191,10 @@ class CellList {
   };
 
   /// The slots j >= j_first, j != i, in the cells around sorted particle i's cell (its own and
-  /// the adjacent ones, as the last build placed them), in a fixed order: cells z, y, x
-  /// ascending (wrapped cells after the others along their axis), slots ascending within each
-  /// range. A range's `min_image` says its displacements need the periodic minimum image.
+  /// the adjacent ones, as the last build placed them), in a fixed order: cells by y, then z
+  /// (3D), then x, each ascending (wrapped cells after the others along their axis), slots
+  /// ascending within each range; so in 2D, where no cell wraps, ascending slots. A range's
+  /// `min_image` says its displacements need the periodic minimum image.
   [[nodiscard]] SILT_ALWAYS_INLINE CandidateRanges candidate_ranges(Index i,
                                                                     Index j_first = 0) const {
     assert(i < sorted_cell_.size());

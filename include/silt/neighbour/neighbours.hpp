@@ -25,7 +25,8 @@ namespace silt::neighbour {
 ///   particle (thread-safe: call it from a parallel loop over i);
 /// - for_each_pair(...): every unordered pair once, threaded here in slab colours so that a
 ///   pass may add to both particles of a pair (CellList::slab_colour), with each particle's
-///   sums in the same order whatever the thread count.
+///   sums in the same order whatever the thread count; from the list where WithList (the same
+///   pairs as from the cells, fewer candidates to test).
 template <int Dim, class Scalar, bool WithList>
 class Neighbours {
  public:
@@ -96,7 +97,10 @@ class Neighbours {
         const Index last = cells_.slab_begin(static_cast<Index>(s + 1));
         for (Index i = cells_.slab_begin(static_cast<Index>(s)); i < last; ++i)
           visit(local, i, [&](auto&& f) SILT_ALWAYS_INLINE_LAMBDA {
-            cells_.for_each_later_neighbour(i, positions, f);
+            if constexpr (WithList)
+              list_.for_each_later_neighbour(i, positions, f);
+            else
+              cells_.for_each_later_neighbour(i, positions, f);
           });
         locals[static_cast<std::size_t>(member)] = local;
       });

@@ -82,6 +82,8 @@ struct Implicit {
     std::vector<Vec<Dim, Scalar>> rhs;        ///< m_i v*_i + dt sum_walls w_ij v_w (0 for walls)
     std::vector<Vec<Dim, Scalar>> predicted;  ///< v*, the velocities before the solve
     linear::CgWorkspace<Dim, Scalar> work;
+    linear::RowSubset coupled;                 ///< the rows the CG covers on one process (solve)
+    std::vector<Eigen::Array2d> norm_partial;  ///< per-block sums of ||b||^2
     struct Statistics {
       std::size_t solves = 0;      ///< CG solves so far
       std::size_t iterations = 0;  ///< their iterations, in all
@@ -101,8 +103,7 @@ struct Implicit {
     const auto n = static_cast<std::int64_t>(particles.size());
     workspace.predicted = v;
     // With a distributed decomposition: the halo's copies of v*, rho, ... from their owners
-    // before the matrix reads them, and the solve's rows and sums (the CG's `rows`).
-    const auto rows = linear::rows_of(system);
+    // before the matrix reads them, and the solve's rows and sums (linear::rows_of).
     for (int pass = 0; pass <= picard_iterations; ++pass) {
       system.update_halo();
       if (pass > 0) {  // eta from the solved velocity
@@ -110,22 +111,53 @@ struct Implicit {
         system.update_halo();
       }
       assemble(system, workspace, dt);
+      // The rows with entries. The others are a diagonal alone, and no row refers to them: a
+      // boundary particle's (the identity, a zero right-hand side) and an explicit row's (m_i,
+      // m_i v*_i); they get their solution here, exactly.
+      const auto coupled = [&](std::int64_t i) {
+        return kind[i] == field::Kind::fluid && !explicit_row(system, static_cast<Index>(i));
+      };
       // Warm start: the last solve's viscous acceleration.
       parallel::for_each(n, [&](std::int64_t i) {
-        if (kind[i] == field::Kind::fluid)
+        if (coupled(i))
           v[i] = workspace.predicted[i] + dt * a_viscous[i];
+        else if (kind[i] == field::Kind::fluid)
+          v[i] = workspace.predicted[i];
         else
-          v[i].setZero();  // boundary rows are the identity with a zero right-hand side
+          v[i].setZero();
       });
-      const auto report = linear::conjugate_gradient<Dim, Scalar>(
-          [&](std::span<const Vec<Dim, Scalar>> in, std::span<Vec<Dim, Scalar>> out,
-              std::int64_t first, std::int64_t last) {
-            workspace.matrix.multiply(in, out, static_cast<std::size_t>(first),
-                                      static_cast<std::size_t>(last));
-          },
-          std::span<const Scalar>(workspace.matrix.diagonal),
-          std::span<const Vec<Dim, Scalar>>(workspace.rhs), std::span<Vec<Dim, Scalar>>(v),
-          tolerance, max_iterations, workspace.work, rows);
+      const auto conjugate_gradient = [&](const auto& cg_rows, double cg_tolerance) {
+        return linear::conjugate_gradient<Dim, Scalar>(
+            [&](std::span<const Vec<Dim, Scalar>> in, std::span<Vec<Dim, Scalar>> out,
+                std::int64_t first, std::int64_t last) {
+              workspace.matrix.multiply(in, out, static_cast<std::size_t>(first),
+                                        static_cast<std::size_t>(last));
+            },
+            std::span<const Scalar>(workspace.matrix.diagonal),
+            std::span<const Vec<Dim, Scalar>>(workspace.rhs), std::span<Vec<Dim, Scalar>>(v),
+            cg_tolerance, max_iterations, workspace.work, cg_rows);
+      };
+      // On one process the CG leaves out the rows that hold their solution (linear::RowSubset:
+      // the walls and the water beside a sediment bed are most rows), its tolerance scaled so
+      // that it still stops at ||b - A v|| <= tolerance ||b|| over every row.
+      linear::SolveReport report;
+      if constexpr (System::distributed) {
+        report = conjugate_gradient(linear::rows_of(system), tolerance);
+      } else {
+        workspace.coupled.assign(n, coupled);
+        const Eigen::Array2d b_squared = detail::blocked_sum(
+            n, workspace.norm_partial,
+            [&](std::int64_t first, std::int64_t last, Eigen::Array2d& sums) {
+              for (std::int64_t i = first; i < last; ++i) {
+                const double b_sq = workspace.rhs[i].template cast<double>().squaredNorm();
+                sums[0] += b_sq;
+                if (coupled(i)) sums[1] += b_sq;
+              }
+            });
+        const double scale = b_squared[1] > 0 ? std::sqrt(b_squared[0] / b_squared[1]) : 1.0;
+        report = conjugate_gradient(workspace.coupled, tolerance * scale);
+        report.residual /= scale;
+      }
       // Boundary particles keep their prescribed velocity.
       parallel::for_each(n, [&](std::int64_t i) {
         if (kind[i] != field::Kind::fluid) v[i] = workspace.predicted[i];

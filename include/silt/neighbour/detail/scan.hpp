@@ -66,11 +66,12 @@ SILT_ALWAYS_INLINE void scan_ranges(const VecT& xi, const VecT* x,
 }
 
 /// Calls g(j, r_ij, r_sq) for every entry e of entries[0, count), in order, with j = e & mask,
-/// r_ij = offset(xi, x[j], e) and r_sq = |r_ij|^2 < radius_sq: the scan of a neighbour list,
-/// buffered as in scan_ranges.
+/// j >= j_first, r_ij = offset(xi, x[j], e) and r_sq = |r_ij|^2 < radius_sq: the scan of a
+/// neighbour list, buffered as in scan_ranges.
 template <class VecT, class Scalar, class Offset, class G>
 SILT_ALWAYS_INLINE void scan_list(const VecT& xi, const VecT* x, const Index* entries, Index count,
-                                  Scalar radius_sq, Index mask, const Offset& offset, G& g) {
+                                  Scalar radius_sq, Index mask, Index j_first, const Offset& offset,
+                                  G& g) {
   constexpr Index capacity = 128;
   std::array<Index, capacity> hit_j;
   std::array<VecT, capacity> hit_r;
@@ -82,7 +83,7 @@ SILT_ALWAYS_INLINE void scan_list(const VecT& xi, const VecT* x, const Index* en
       const VecT d = offset(xi, x[j], entries[k]);
       hit_j[hits] = j;
       hit_r[hits] = d;
-      hits += static_cast<Index>(d.squaredNorm() < radius_sq);
+      hits += static_cast<Index>(d.squaredNorm() < radius_sq && j >= j_first);
     }
     for (Index k = 0; k < hits; ++k) g(hit_j[k], hit_r[k], hit_r[k].squaredNorm());
   }
