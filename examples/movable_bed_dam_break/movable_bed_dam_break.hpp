@@ -89,8 +89,10 @@ struct MovableBedDamBreak {
   /// Settings of the implicit viscous stage (viscous_stage::Implicit, the default). Pairs with
   /// an eta below 0.1 Pa s (the water's 1e-3, a sand surface at no effective pressure) are
   /// explicit: their bound 0.125 h^2 1000 / 0.2 is 0.25 s at dx = 0.01, 1500 x the CFL step,
-  /// and the solve then leaves out the water: a sixth of the step (docs/accuracy-vs-time.md).
-  viscous_stage::Implicit implicit{.explicit_below = 0.1};
+  /// and the solve then leaves out the water: a sixth of the step. The CG stops at a relative
+  /// residual of 1e-7, not the library's 1e-8: the profiles at 0.5 s are then as close to a
+  /// 1e-10 solve as 1e-8's are, in three quarters of the iterations (docs/accuracy-vs-time.md).
+  viscous_stage::Implicit implicit{.tolerance = 1e-7, .explicit_below = 0.1};
   double dx = 0.01;                  ///< particle spacing, m (the paper's resolution)
   double sound_speed_factor = 10.0;  ///< c_0 / sqrt(g H), H = bed_thickness + water_depth
   double smoothing_ratio = 2.0;      ///< h / dx

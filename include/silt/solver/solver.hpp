@@ -392,13 +392,14 @@ class Solver {
     std::apply([&](const auto&... policy) { (f(policy), ...); }, policies());
   }
 
-  /// The prepare pass: each particle's pressure (and what the materials' pair terms cache),
-  /// then the effective pressure.
+  /// Fluid particles on this process.
   [[nodiscard]] std::size_t count_fluid() const {
     const auto& kind = particles_.template get<field::ParticleKind>();
     return static_cast<std::size_t>(std::count(kind.begin(), kind.end(), field::Kind::fluid));
   }
 
+  /// The prepare pass: each particle's pressure (and what the materials' pair terms cache),
+  /// then the effective pressure.
   void prepare() {
     const auto n = static_cast<std::int64_t>(particles_.size());
     parallel::for_each(

@@ -41,8 +41,10 @@ namespace silt::viscous_stage {
 /// The operator uses the stage's positions and each particle's eta from the stage's velocity
 /// gradient (lagged); `picard_iterations` > 0 recomputes eta from the solved velocity and solves
 /// again that many times. CG starts from v* + dt a_v, a_v the viscous acceleration of the last
-/// solve (field::ViscousAcceleration), preconditioned by the diagonal (Jacobi). A solve that
-/// does not reach `tolerance` within `max_iterations` throws SimulationError.
+/// solve (field::ViscousAcceleration), preconditioned by the diagonal (Jacobi); a row that is
+/// its diagonal alone (a boundary particle's, an explicit row's) is set to its solution, and on
+/// one process the CG leaves it out (linear::RowSubset). A solve that does not reach `tolerance`
+/// (||b - A v|| / ||b||, over every row) within `max_iterations` throws SimulationError.
 ///
 /// Where it sits: PredictorCorrector solves after the predictor's velocity update (dt/2) and
 /// after the corrector's (dt), each before positions move; positions then advance with the
