@@ -20,7 +20,11 @@ namespace silt::neighbour {
 /// The one seam through which the solver's passes find neighbours. A CellList sorts the
 /// particles into cells at every step (sort_particles); where WithList, a VerletList filled from
 /// the cells then serves every pass until a particle has moved more than half its skin, which
-/// changes no result (VerletList). Two traversals:
+/// changes no result (VerletList). Both see the candidates of the cells as the step's sort left
+/// them: a pair that comes within the support during the step from cells two apart is found
+/// from the next step on (cells are at least a support radius wide and a step moves a particle
+/// a small fraction of it; docs/throughput.md counted no such pair in the examples). Two
+/// traversals:
 /// - for_each_neighbour(i, ...): particle i's neighbours, for passes that gather a sum per
 ///   particle (thread-safe: call it from a parallel loop over i);
 /// - for_each_pair(...): every unordered pair once, threaded here in slab colours so that a
