@@ -113,9 +113,9 @@ struct Implicit {
         system.update_halo();
       }
       assemble(system, workspace, dt);
-      // The rows with entries. The others are a diagonal alone, and no row refers to them: a
-      // boundary particle's (the identity, a zero right-hand side) and an explicit row's (m_i,
-      // m_i v*_i); they get their solution here, exactly.
+      // The rows the solve couples: fluid, not explicit. The others are a diagonal alone, and
+      // no row refers to them: a boundary particle's (the identity, a zero right-hand side) and
+      // an explicit row's (m_i, m_i v*_i); they get their solution here, exactly.
       const auto coupled = [&](std::int64_t i) {
         return kind[i] == field::Kind::fluid && !explicit_row(system, static_cast<Index>(i));
       };
