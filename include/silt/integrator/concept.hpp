@@ -31,8 +31,8 @@ namespace silt {
 /// state may give `restore_start(system)`, the health guard's way back after a failed step. A
 /// scheme that begins a step with the rates of the last step's last evaluation declares
 /// `static constexpr bool carries_rates = true;` (the sort into cells then reorders every
-/// field but the start-of-step copies, and checkpoints keep them) and evaluates only where the system's
-/// rates_current() is false, taking rates_time_step() as the step otherwise.
+/// field but the start-of-step copies, and checkpoints keep them) and evaluates only where the
+/// system's rates_current() is false, taking rates_time_step() as the step otherwise.
 template <class I>
 concept IntegratorPolicy = std::is_same_v<typename I::family, family::integrator> &&
     requires(const I& i) {
