@@ -6,7 +6,6 @@
 
 #include <Eigen/Core>
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <cstdint>
 #include <silt/core/parallel.hpp>
@@ -61,10 +60,13 @@ struct AllRows {
 
 /// Some of the rows on one process, for a solve over the rows that the matrix couples where
 /// the others (a diagonal alone, to which no row refers) are solved by the caller and left as
-/// they are. Sums are those of detail::blocked_sum over the subset's rows (the rows left out
-/// add nothing, so where their terms are zero the sums are AllRows' to the bit): the result
-/// does not depend on the thread count. Kept by the caller between solves, so that a warm
-/// refill does not allocate.
+/// they are. Sums are formed per block of detail::sum_block rows, as detail::blocked_sum forms
+/// them (the rows left out add nothing, so where their terms are zero the sums are AllRows' to
+/// the bit), and added in block order: the result does not depend on the thread count. Only
+/// the blocks that hold rows of the subset are shared among the threads: the empty ones cluster
+/// (walls, clear water), and a static split over every block left one thread waiting
+/// (docs/throughput.md). Kept by the caller between solves, so that a warm refill does not
+/// allocate.
 class RowSubset {
  public:
   /// The rows i of [0, n) with in_subset(i).
@@ -73,30 +75,35 @@ class RowSubset {
     runs_.clear();
     block_start_.clear();
     for (std::int64_t first = 0; first < n; first += detail::sum_block) {
-      block_start_.push_back(runs_.size());
       const std::int64_t last = std::min(n, first + detail::sum_block);
+      const std::size_t runs_before = runs_.size();
       for (std::int64_t i = first; i < last; ++i) {
         if (!in_subset(i)) continue;
-        if (runs_.size() > block_start_.back() && runs_.back().last == i)
+        if (runs_.size() > runs_before && runs_.back().last == i)
           ++runs_.back().last;
         else
           runs_.push_back({i, i + 1});
       }
+      if (runs_.size() > runs_before) block_start_.push_back(runs_before);
     }
     block_start_.push_back(runs_.size());
   }
   template <class Sums, class Body>
-  [[nodiscard]] Sums sum(std::int64_t n, std::vector<Sums>& partial, const Body& body) const {
-    assert(static_cast<std::size_t>((n + detail::sum_block - 1) / detail::sum_block) + 1 ==
-           block_start_.size());  // the n of assign()
-    return detail::blocked_sum(n, partial, [&](std::int64_t first, std::int64_t, Sums& sums) {
-      for_runs(first / detail::sum_block, [&](const Run& run) { body(run.first, run.last, sums); });
+  [[nodiscard]] Sums sum(std::int64_t /*n*/, std::vector<Sums>& partial, const Body& body) const {
+    partial.resize(block_count());
+    parallel::for_each(static_cast<std::int64_t>(block_count()), [&](std::int64_t b) {
+      Sums sum = Sums::Zero();
+      for_runs(b, [&](const Run& run) { body(run.first, run.last, sum); });
+      partial[static_cast<std::size_t>(b)] = sum;
     });
+    Sums total = Sums::Zero();
+    for (const Sums& sum : partial) total += sum;
+    return total;
   }
   /// body(i) for every row i of the subset, in parallel.
   template <class Body>
   void for_each(std::int64_t /*n*/, const Body& body) const {
-    parallel::for_each(static_cast<std::int64_t>(block_start_.size()) - 1, [&](std::int64_t b) {
+    parallel::for_each(static_cast<std::int64_t>(block_count()), [&](std::int64_t b) {
       for_runs(b, [&](const Run& run) {
         for (std::int64_t i = run.first; i < run.last; ++i) body(i);
       });
@@ -106,10 +113,11 @@ class RowSubset {
   void exchange(std::span<T> /*values*/) const {}
 
  private:
-  /// Consecutive rows [first, last) of the subset, within one block of detail::sum_block rows.
+  /// Consecutive rows [first, last) of the subset, within one block.
   struct Run {
     std::int64_t first, last;
   };
+  [[nodiscard]] std::size_t block_count() const { return block_start_.size() - 1; }
   template <class F>
   void for_runs(std::int64_t b, const F& f) const {
     const auto k = static_cast<std::size_t>(b);
