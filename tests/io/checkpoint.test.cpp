@@ -6,6 +6,7 @@
 #include <silt/io/checkpoint.hpp>
 #include <silt/silt.hpp>
 #include <string>
+#include <utility>
 
 #include "support/temp_folder.hpp"
 
@@ -36,7 +37,8 @@ Solver small_dam_break() {
   return solver;
 }
 
-void run_steps(Solver& solver, int steps) {
+template <class S>
+void run_steps(S& solver, int steps) {
   for (int k = 0; k < steps; ++k) solver.step();
 }
 
@@ -73,6 +75,46 @@ TEST_CASE("A resumed run ends bit-identical to the uninterrupted one", "[io][che
   // The hash sees the state: one step more and it differs.
   run_steps(resumed, 1);
   CHECK(silt::io::state_hash(resumed) != silt::io::state_hash(uninterrupted));
+}
+
+// A composition with a neighbour list kept between steps (the main job's policies): the
+// particles are sorted again only once one has moved a quarter of the skin, so the state a
+// checkpoint holds is in general not freshly sorted, and the resumed run must rebuild the
+// cells and list of the last sort (field::SortPosition), not sort again.
+TEST_CASE("A resumed run that keeps its neighbour list ends bit-identical", "[io][checkpoint]") {
+  using Sediment = silt::Solver<2, silt::phase::WaterSediment<silt::rheology::MuI>,
+                                silt::effective_pressure::TerzaghiColumn,
+                                silt::boundary::DynamicNoSlip, silt::diffusion::DeltaSph,
+                                silt::viscous_stage::Implicit, silt::integrator::Leapfrog>;
+  static_assert(Sediment::has_field<silt::field::SortPosition>);
+  auto make = [] {
+    silt::Scene<2> scene(spacing / 2);
+    scene.add_fluid_block({{0, 0}, {1.6, 0.2}}, silt::phase::sediment);
+    scene.add_fluid_block({{0, 0.2}, {0.4, 0.8}}, silt::phase::water);
+    scene.add_tank({{0, 0}, {1.6, 1.2}}, 4);
+    auto config = small_config();
+    config.particle_spacing = spacing / 2;
+    Sediment::Phases phases;
+    phases.sediment_rheology = silt::rheology::materials::spinewine_sand(50);
+    Sediment solver(config, scene, phases);
+    solver.initialise_at_rest();
+    return solver;
+  };
+  const silt::test::TempFolder folder("io_checkpoint_list");
+  const auto path = folder.path / "checkpoint.silt";
+  auto uninterrupted = make();
+  run_steps(uninterrupted, 60);
+  auto first = make();
+  run_steps(first, 30);
+  // The state is between two sorts there: its positions differ from those of the last sort.
+  // (Read through a const solver: non-const access would drop the carried rates.)
+  const auto& particles = std::as_const(first).particles();
+  REQUIRE(particles.get<silt::field::Position>() != particles.get<silt::field::SortPosition>());
+  silt::io::write_checkpoint(first, path);
+  auto resumed = make();
+  silt::io::read_checkpoint(resumed, path);
+  run_steps(resumed, 30);
+  CHECK(silt::io::state_hash(resumed) == silt::io::state_hash(uninterrupted));
 }
 
 TEST_CASE("A truncated or corrupted checkpoint is refused", "[io][checkpoint]") {

@@ -72,9 +72,9 @@ silt::Scene<2> dam_break_scene(double dx) {
   return scene;
 }
 
-// Positions ordered by particle Id after `steps` steps, as raw bytes.
+// Positions ordered by particle Id after `steps` steps.
 template <class Solver>
-std::vector<unsigned char> dam_break_positions(int steps, double neighbour_skin = 0.1) {
+std::vector<typename Solver::VecType> positions_by_id(int steps, double neighbour_skin) {
   const double dx = 0.01;
   const auto scene = dam_break_scene<Solver>(dx);
   auto config = config_for<2>(dx);
@@ -97,7 +97,14 @@ std::vector<unsigned char> dam_break_positions(int steps, double neighbour_skin 
   const auto& id = solver.particles().template get<silt::field::Id>();
   std::vector<VecType> by_id(x.size());
   for (std::size_t i = 0; i < x.size(); ++i) by_id[id[i]] = x[i];
-  std::vector<unsigned char> bytes(by_id.size() * sizeof(VecType));
+  return by_id;
+}
+
+// The same as raw bytes.
+template <class Solver>
+std::vector<unsigned char> dam_break_positions(int steps, double neighbour_skin = 0.1) {
+  const auto by_id = positions_by_id<Solver>(steps, neighbour_skin);
+  std::vector<unsigned char> bytes(by_id.size() * sizeof(by_id[0]));
   std::memcpy(bytes.data(), by_id.data(), bytes.size());
   return bytes;
 }
@@ -121,19 +128,29 @@ void check_thread_independence() {
   CHECK(std::memcmp(one.data(), two.data(), one.size()) == 0);
 }
 
-/// The neighbour list's skin is a speed knob only: a skin of 0 (the list refilled before every
-/// evaluation), the default and a wide one give bit-identical runs. 150 steps, so that the
-/// column is moving and pairs cross the support within a step (from rest on the lattice, the
-/// pairs at the support's edge carry W = 0 exactly, and a list that missed them would pass).
+/// The neighbour list's skin is a speed knob only. Without a list it is inert: a skin of 0,
+/// the default and a wide one give bit-identical runs. With one, the skin sets how often the
+/// particles are sorted again (Neighbours::sort_if_moved: at every step with a skin of 0), and
+/// so the order of the sums: the runs agree to `round_off` (m) in every position. 150 steps,
+/// so that the column is moving and pairs cross the support between sorts (from rest on the
+/// lattice, the pairs at the support's edge carry W = 0 exactly, and a list that missed them
+/// would pass).
 template <class Solver>
-void check_skin_independence() {
+void check_skin_independence(double round_off = 0) {
   constexpr int steps = 150;
-  const auto reference = dam_break_positions<Solver>(steps, 0.1);
+  const auto reference = positions_by_id<Solver>(steps, 0.1);
   for (const double skin : {0.0, 1.0}) {
-    const auto other = dam_break_positions<Solver>(steps, skin);
+    const auto other = positions_by_id<Solver>(steps, skin);
     INFO("neighbour_skin = " << skin);
     REQUIRE(other.size() == reference.size());
-    CHECK(std::memcmp(other.data(), reference.data(), reference.size()) == 0);
+    double largest = 0;
+    for (std::size_t k = 0; k < other.size(); ++k)
+      largest = std::max(largest, double((other[k] - reference[k]).norm()));
+    INFO("largest difference " << largest << " m");
+    if (round_off == 0)
+      CHECK(std::memcmp(other.data(), reference.data(), other.size() * sizeof(other[0])) == 0);
+    else
+      CHECK(largest <= round_off);
   }
 }
 
@@ -402,16 +419,17 @@ TEST_CASE("Results do not depend on the thread count with implicit viscosity",
                                          silt::Precision<float>>>();
 }
 
-TEST_CASE("Results do not depend on the neighbour list's skin", "[solver][composition]") {
+TEST_CASE("Results depend on the neighbour list's skin only in their rounding",
+          "[solver][composition]") {
   using Sediment = silt::Solver<2, silt::phase::WaterSediment<silt::rheology::MuI>,
                                 silt::effective_pressure::TerzaghiColumn, silt::diffusion::DeltaSph,
                                 silt::boundary::DynamicNoSlip, silt::viscous_stage::Implicit>;
   static_assert(Sediment::neighbour_list && Sediment::neighbour_passes == 4);
-  check_skin_independence<Sediment>();
+  check_skin_independence<Sediment>(1e-12);
   using Sps = silt::Solver<2, silt::turbulence::Sps, silt::viscosity::Laminar,
                            silt::boundary::DynamicNoSlip>;
   static_assert(Sps::neighbour_list && Sps::neighbour_passes == 3);
-  check_skin_independence<Sps>();
+  check_skin_independence<Sps>(1e-12);
   // One pass besides the force pass, or none: no list, and the knob is inert.
   using SpsAlone = silt::Solver<2, silt::turbulence::Sps, silt::viscosity::Laminar>;
   static_assert(!SpsAlone::neighbour_list && SpsAlone::neighbour_passes == 2);

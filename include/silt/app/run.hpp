@@ -184,6 +184,7 @@ template <class Solver>
       .set("steps", report.steps)
       .set("steps_this_run", report.steps_this_run)
       .set("force_evaluations", solver.evaluations())
+      .set("neighbour_sorts", solver.neighbour_sorts())
       .set("dx", options.dx)
       .set("threads", options.threads)
       .set("simulated_seconds", report.simulated_seconds)

@@ -38,6 +38,17 @@ struct Position {
   static constexpr bool output = false;  // written as the points themselves
   static constexpr bool transient = false;
 };
+/// Where the particle was at the last sort into cells, in compositions that keep a neighbour
+/// list between steps (neighbour::Neighbours::sort_if_moved): the sort is repeated once a
+/// particle has moved far enough from it, and a checkpoint keeps it so that a restart rebuilds
+/// the same cells and list.
+struct SortPosition {
+  template <int Dim, class Scalar>
+  using type = Vec<Dim, Scalar>;
+  static constexpr const char* name = "sort_position";
+  static constexpr bool output = false;
+  static constexpr bool transient = false;
+};
 struct Velocity {
   template <int Dim, class Scalar>
   using type = Vec<Dim, Scalar>;

@@ -9,7 +9,8 @@
 
 namespace silt::decomposition {
 
-/// Every particle on this process: each step only sorts the particles into cells.
+/// Every particle on this process: each step only sorts the particles into cells, where they
+/// have moved far enough (neighbour::Neighbours::sort_if_moved).
 struct SingleProcess {
   using family = silt::family::decomposition;
   static constexpr bool distributed = false;
@@ -18,7 +19,7 @@ struct SingleProcess {
   void adopt(Particles& /*particles*/, Neighbours& /*neighbours*/) {}
   template <class Particles, class Neighbours>
   void distribute(Particles& particles, Neighbours& neighbours) {
-    neighbours.sort_particles(particles);
+    neighbours.sort_if_moved(particles);
   }
   template <class Particles>
   void update_halo(Particles& /*particles*/) {}
@@ -47,7 +48,7 @@ struct SingleProcess {
   /// After restore_state: nothing to hand out.
   template <class Particles, class Neighbours>
   void readopt(Particles& particles, Neighbours& neighbours) {
-    neighbours.sort_particles(particles);
+    neighbours.resume(particles);
   }
   template <class F>
   void agree(F&& check) {

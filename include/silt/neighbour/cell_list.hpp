@@ -43,17 +43,23 @@ class CellList {
     Box<Dim, Scalar> domain;           ///< grid extent; on periodic axes exactly the period
     Scalar support_radius{};           ///< kernel support radius (cells are at least this wide)
     std::array<bool, Dim> periodic{};  ///< periodic along each axis
+    /// Cells are at least this wide too (0: the support radius alone). A neighbour list with a
+    /// skin asks for support_radius + skin, so that every pair it holds is in adjacent cells.
+    Scalar min_cell_width{};
   };
 
   /// Most cells a grid may have (the cell starts take 4 bytes each).
   static constexpr std::size_t max_cell_count = std::size_t{1} << 30;
 
   /// Validates `config` (throws std::invalid_argument) and lays out the grid: per axis
-  /// n = max(1, floor(L / support_radius)) cells of width L / n.
+  /// n = max(1, floor(L / w)) cells of width L / n, w = max(support_radius, min_cell_width).
   explicit CellList(const Config& config) : config_(config) {
     const Scalar r = config.support_radius;
     if (!(std::isfinite(r) && r > 0)) fail("support_radius", r, "must be finite and > 0");
+    if (!(std::isfinite(config.min_cell_width) && config.min_cell_width >= 0))
+      fail("min_cell_width", config.min_cell_width, "must be finite and >= 0");
     radius_sq_ = r * r;
+    const Scalar width = std::max(r, config.min_cell_width);
     std::size_t total = 1;
     for (int d = 0; d < Dim; ++d) {
       const Scalar lo = config.domain.lower[d];
@@ -62,9 +68,9 @@ class CellList {
         fail("domain.upper[" + std::to_string(d) + "] - domain.lower[" + std::to_string(d) + "]",
              hi - lo, "must be finite and > 0");
       period_[d] = hi - lo;
-      const Scalar ratio = std::floor(period_[d] / r);
+      const Scalar ratio = std::floor(period_[d] / width);
       if (!(ratio <= Scalar(max_cell_count) / Scalar(total)))
-        fail("support_radius", r, "is too small for the domain: more than 2^30 cells");
+        fail("support_radius", width, "is too small for the domain: more than 2^30 cells");
       counts_[d] = ratio < 1 ? Index{1} : static_cast<Index>(ratio);
       total *= counts_[d];
       inv_cell_width_[d] = Scalar(counts_[d]) / period_[d];

@@ -3,6 +3,8 @@
 /// The solver's neighbour traversal: every pair once, or every particle's neighbours.
 #pragma once
 
+#include <algorithm>
+#include <cstddef>
 #include <cstdint>
 #include <silt/core/detail/always_inline.hpp>
 #include <silt/core/fields.hpp>
@@ -18,13 +20,17 @@
 namespace silt::neighbour {
 
 /// The one seam through which the solver's passes find neighbours. A CellList sorts the
-/// particles into cells at every step (sort_particles); where WithList, a VerletList filled from
-/// the cells then serves every pass until a particle has moved more than half its skin, which
-/// changes no result (VerletList). Both see the candidates of the cells as the step's sort left
-/// them: a pair that comes within the support during the step from cells two apart is found
-/// from the next step on (cells are at least a support radius wide and a step moves a particle
-/// a small fraction of it; docs/throughput.md counted no such pair in the examples). Two
-/// traversals:
+/// particles into cells (sort_particles), at every step without a list. Where WithList, a
+/// VerletList filled from the cells at the sort serves every pass until a particle has moved
+/// more than half its skin (VerletList), and the cells are at least the support radius plus
+/// the skin wide, so that the list holds every pair within that distance. Where the particles
+/// also keep field::SortPosition (on one process: detail::Composition::list_kept_between_steps),
+/// the solver sorts them again only once one has moved more than a quarter of the skin
+/// (sort_if_moved), which leaves a step a quarter of the skin to move in. A pass sees the
+/// candidates of the cells as the last sort or fill left them: if within a step a particle
+/// moves so far that the list must be refilled (refresh), it is refilled from those cells, and
+/// a pair that has come within the support from cells two apart is found from the next sort
+/// on (docs/throughput.md counted no such pair in the examples). Two traversals:
 /// - for_each_neighbour(i, ...): particle i's neighbours, for passes that gather a sum per
 ///   particle (thread-safe: call it from a parallel loop over i);
 /// - for_each_pair(...): every unordered pair once, threaded here in slab colours so that a
@@ -41,7 +47,7 @@ class Neighbours {
   /// `rates_carried`: the integrator carries the rates of one step into the next
   /// (integrator::Leapfrog), so that the sort reorders them too (field::kept_between_steps).
   Neighbours(const typename Grid::Config& grid, Scalar skin, bool rates_carried = false)
-      : cells_(grid), skin_(skin), rates_carried_(rates_carried) {}
+      : cells_(laid_out(grid, skin)), skin_(skin), rates_carried_(rates_carried) {}
 
   /// Sorts the particles into cells by their positions: every field kept between steps
   /// (field::kept_between_steps) is reordered, the others resized; then fills the list (where
@@ -57,12 +63,68 @@ class Neighbours {
       cells_.order_within_cells(order_, [&](Index p) { return id[p]; });
     }
     particles.for_each_field([&](auto tag, auto& column) {
-      if (silt::field::kept_between_steps<decltype(tag)>(rates_carried_))
-        apply_permutation(column, std::span<const Index>(order_), buffer_);
-      else
+      using Tag = decltype(tag);
+      if (std::is_same_v<Tag, silt::field::SortPosition> ||
+          !silt::field::kept_between_steps<Tag>(rates_carried_))
         column.resize(order_.size());
+      else
+        apply_permutation(column, std::span<const Index>(order_), buffer_);
     });
+    if constexpr (Particles::template has<silt::field::SortPosition>)
+      particles.template get<silt::field::SortPosition>() = x;
+    sorted_count_ = x.size();
+    ++sorts_;
     fill(std::span<const VecT>(x.data(), x.size()));
+  }
+
+  /// sort_particles() calls so far.
+  [[nodiscard]] std::size_t sorts() const { return sorts_; }
+
+  /// The sort at the start of a step: sort_particles, unless the particles keep
+  /// field::SortPosition (with a list) and every one of them still lies within a quarter of
+  /// the skin of where the last sort found it, by plain difference (so that one carried
+  /// across a periodic face is sorted again), with their count unchanged. The list is then
+  /// still the last sort's, valid while no particle moves more than another quarter of the
+  /// skin in the step. Returns whether it sorted.
+  template <class Particles>
+  bool sort_if_moved(Particles& particles) {
+    if constexpr (WithList && Particles::template has<silt::field::SortPosition>) {
+      const auto& x = particles.template get<silt::field::Position>();
+      const auto& sorted = particles.template get<silt::field::SortPosition>();
+      if (x.size() == sorted_count_) {
+        const Scalar quarter = Scalar(0.25) * skin_ * cells_.support_radius();
+        const Scalar moved_sq = parallel::reduce(
+            static_cast<std::int64_t>(x.size()), Scalar(0),
+            [&](std::int64_t i, Scalar& max) {
+              max = std::max(max, VecT(x[i] - sorted[i]).squaredNorm());
+            },
+            [](Scalar a, Scalar b) { return std::max(a, b); });
+        if (moved_sq <= quarter * quarter) return false;
+      }
+    }
+    sort_particles(particles);
+    return true;
+  }
+
+  /// After the particles were replaced by a restored state (io::read_checkpoint): where they
+  /// keep field::SortPosition and it is in the order a sort leaves, the cells and list of that
+  /// sort are rebuilt from it, so that the run goes on as it would have without the restart;
+  /// otherwise the particles are sorted.
+  template <class Particles>
+  void resume(Particles& particles) {
+    if constexpr (WithList && Particles::template has<silt::field::SortPosition>) {
+      const auto& sorted = particles.template get<silt::field::SortPosition>();
+      const std::span<const VecT> at_sort(sorted.data(), sorted.size());
+      cells_.build(at_sort, order_);
+      bool in_order = true;
+      for (std::size_t k = 0; k < order_.size(); ++k) in_order = in_order && order_[k] == k;
+      if (in_order) {
+        sorted_count_ = sorted.size();
+        fill(at_sort);
+        return;
+      }
+    }
+    sort_particles(particles);
   }
 
   /// The last sort's permutation: slot k holds the particle that was at order()[k] before it.
@@ -136,12 +198,21 @@ class Neighbours {
     if constexpr (WithList) list_.fill(cells_, positions, skin_ * cells_.support_radius());
   }
 
+  /// With a list, cells at least the support radius plus the skin wide.
+  static typename Grid::Config laid_out(typename Grid::Config grid, Scalar skin) {
+    if constexpr (WithList)
+      grid.min_cell_width = std::max(grid.min_cell_width, grid.support_radius * (1 + skin));
+    return grid;
+  }
+
   struct NoList {};
   Grid cells_;
   Scalar skin_;
   bool rates_carried_;
   [[no_unique_address]] std::conditional_t<WithList, VerletList<Dim, Scalar>, NoList> list_;
   std::vector<Index> order_;
+  std::size_t sorted_count_ = 0;  ///< particles at the last sort
+  std::size_t sorts_ = 0;
   PermutationBuffer buffer_;
 };
 

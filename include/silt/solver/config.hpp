@@ -37,10 +37,11 @@ struct SolverConfig {
   /// has gone bad), s.
   double min_time_step = 1e-12;
   /// Skin of the neighbour list, as a fraction of the kernel support radius, [0, 1]. A speed
-  /// knob only: results do not depend on it (the list is refilled whenever a particle has moved
-  /// more than half the skin since the step began). A larger skin means longer lists; 0 refills
-  /// the list before every force evaluation.
-  double neighbour_skin = 0.1;
+  /// knob only: the particles are sorted into cells and the list refilled once a particle has
+  /// moved more than a quarter of the skin (neighbour::Neighbours::sort_if_moved), so the skin
+  /// moves results only in their rounding (the order of the sums). A larger skin means longer
+  /// lists and wider cells, refilled less often; 0 sorts at every step.
+  double neighbour_skin = 0.2;
 
   static Vec<Dim, double> gravity_down() {
     Vec<Dim, double> g = Vec<Dim, double>::Zero();

@@ -74,16 +74,15 @@ class Solver {
   /// Whether the viscous term is solved implicitly (viscous_stage::Implicit).
   static constexpr bool implicit_viscosity = ViscousStage::implicit;
   /// Whether the gradient pass runs (a per-particle viscosity, or turbulence).
-  static constexpr bool gradient_pass = Turbulence::enabled || Materials::gradient_pass;
+  static constexpr bool gradient_pass = composition::gradient_pass;
   /// Passes over the neighbours per force evaluation.
-  static constexpr int neighbour_passes =
-      1 + int{gradient_pass} + int{wall_pass_v<Boundary>} + int{implicit_viscosity} +
-      detail::rates_passes_v<Turbulence, Boundary, Diffusion, Materials, EffectivePressure,
-                             ViscousStage, Transport>;
-  /// Whether the passes other than the force pass scan a neighbour list (neighbour::VerletList)
-  /// instead of the cells: from two such passes per evaluation. For one it saves no time and
-  /// costs about 270 bytes per particle in 2D (docs/accuracy-vs-time.md).
-  static constexpr bool neighbour_list = neighbour_passes > 2;
+  static constexpr int neighbour_passes = composition::neighbour_passes;
+  /// Whether the passes scan a neighbour list (neighbour::VerletList) instead of the cells:
+  /// from two passes per evaluation besides the force pass. For one it saves no time and costs
+  /// about 270 bytes per particle in 2D (docs/accuracy-vs-time.md). On one process the list
+  /// is kept from step to step, the particles sorted into cells again only once one has moved
+  /// far enough (neighbour::Neighbours::sort_if_moved).
+  static constexpr bool neighbour_list = composition::neighbour_list;
   /// Whether other processes hold part of the particles (a decomposition such as
   /// distributed::Mpi): particles() is then this process's part and, during a step, its halo.
   static constexpr bool distributed = Decomposition::distributed;
@@ -172,6 +171,11 @@ class Solver {
       const std::size_t dropped = detail::remove_outflow(particles_, domain(), config_);
       removed_ += dropped;
       fluid_count_ -= dropped;
+      // Where the list is kept between steps: sorted now rather than at the next step, so
+      // that a checkpoint of this state holds the sort that follows from it
+      // (Neighbours::resume).
+      if constexpr (has_field<field::SortPosition>)
+        if (dropped > 0) neighbours_.sort_particles(particles_);
     }
     return dt;
   }
@@ -253,6 +257,10 @@ class Solver {
   /// evaluate_rates() calls so far: force evaluations, two per step for PredictorCorrector and
   /// Symplectic, one for Leapfrog.
   [[nodiscard]] std::size_t evaluations() const { return evaluations_; }
+  /// Sorts into cells so far (the constructor's included): one per step, or,
+  /// where the neighbour list is kept between steps, one per step in which a particle had
+  /// moved a quarter of the skin (neighbour::Neighbours::sort_if_moved).
+  [[nodiscard]] std::size_t neighbour_sorts() const { return neighbours_.sorts(); }
   /// With a distributed decomposition: shares the particles among the processes now, each
   /// keeping its box's (the first step() or evaluate_rates() does it otherwise). Until then
   /// every process holds the whole scene, so that initialise_hydrostatic(), initialise_at_rest()

@@ -26,6 +26,7 @@
 #include <silt/phase/concept.hpp>
 #include <silt/phase/single.hpp>
 #include <silt/rheology/concept.hpp>
+#include <silt/solver/detail/rates_pass.hpp>
 #include <silt/transport/concept.hpp>
 #include <silt/transport/none.hpp>
 #include <silt/turbulence/concept.hpp>
@@ -187,15 +188,34 @@ struct Composition {
                                      typename policy_integrated<viscous_stage>::type,
                                      typename policy_integrated<transport>::type>;
 
+  /// Whether the gradient pass runs (a per-particle viscosity, or turbulence). (Read so that a
+  /// phase policy without gradient_pass still reaches the PhasePolicy check below.)
+  static constexpr bool gradient_pass = turbulence::enabled || requires {
+    requires bool(materials::gradient_pass);
+  };
+  /// Passes over the neighbours per force evaluation.
+  static constexpr int neighbour_passes =
+      1 + int{gradient_pass} + int{wall_pass_v<boundary>} + int{viscous_stage::implicit} +
+      rates_passes_v<turbulence, boundary, density_diffusion, materials, effective_pressure,
+                     viscous_stage, transport>;
+  /// Whether the passes scan a neighbour list (Solver::neighbour_list).
+  static constexpr bool neighbour_list = neighbour_passes > 2;
+  /// Whether the list is kept from step to step, the particles sorted again only once one has
+  /// moved far enough (neighbour::Neighbours::sort_if_moved): on one process. A distributed
+  /// decomposition sorts at every step, as it exchanges particles.
+  static constexpr bool list_kept_between_steps = neighbour_list && !decomposition::distributed;
+
   using core_fields =
       TypeList<field::Id, field::Position, field::Velocity, field::Density, field::Pressure,
                field::Mass, field::ParticleKind, field::Acceleration, field::DensityRate>;
+  using sort_fields =
+      std::conditional_t<list_kept_between_steps, TypeList<field::SortPosition>, TypeList<>>;
   using field_list = unique_concat_t<
-      core_fields, typename policy_fields<turbulence>::type, typename policy_fields<boundary>::type,
-      typename policy_fields<density_diffusion>::type, typename policy_fields<integrator>::type,
-      typename policy_fields<materials>::type, typename policy_fields<effective_pressure>::type,
-      typename policy_fields<viscous_stage>::type, typename policy_fields<transport>::type,
-      start_fields_t<integrated>>;
+      core_fields, sort_fields, typename policy_fields<turbulence>::type,
+      typename policy_fields<boundary>::type, typename policy_fields<density_diffusion>::type,
+      typename policy_fields<integrator>::type, typename policy_fields<materials>::type,
+      typename policy_fields<effective_pressure>::type, typename policy_fields<viscous_stage>::type,
+      typename policy_fields<transport>::type, start_fields_t<integrated>>;
   using particles = ParticleSet<Dim, scalar_type, field_list>;
 
   static_assert(BoundaryPolicy<boundary, particles>,
