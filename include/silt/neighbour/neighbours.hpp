@@ -93,12 +93,10 @@ class Neighbours {
       const auto& sorted = particles.template get<silt::field::SortPosition>();
       if (x.size() == sorted_count_) {
         const Scalar quarter = Scalar(0.25) * skin_ * cells_.support_radius();
-        const Scalar moved_sq = parallel::reduce(
-            static_cast<std::int64_t>(x.size()), Scalar(0),
-            [&](std::int64_t i, Scalar& max) {
-              max = std::max(max, VecT(x[i] - sorted[i]).squaredNorm());
-            },
-            [](Scalar a, Scalar b) { return std::max(a, b); });
+        const Scalar moved_sq =
+            detail::largest_move_sq(std::span<const VecT>(x.data(), x.size()),
+                                    std::span<const VecT>(sorted.data(), sorted.size()),
+                                    [](const VecT& a, const VecT& b) { return VecT(a - b); });
         if (moved_sq <= quarter * quarter) return false;
       }
     }

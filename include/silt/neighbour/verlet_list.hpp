@@ -19,6 +19,23 @@
 
 namespace silt::neighbour {
 
+namespace detail {
+/// The largest |displacement(x_i, anchor_i)|^2 over the particles: how far the furthest has
+/// moved from where it was at a fill or sort.
+template <class VecT, class Displacement>
+[[nodiscard]] typename VecT::Scalar largest_move_sq(std::span<const VecT> x,
+                                                    std::span<const VecT> anchor,
+                                                    const Displacement& displacement) {
+  using Scalar = typename VecT::Scalar;
+  return parallel::reduce(
+      static_cast<std::int64_t>(x.size()), Scalar(0),
+      [&](std::int64_t i, Scalar& max) {
+        max = std::max(max, VecT(displacement(x[i], anchor[i])).squaredNorm());
+      },
+      [](Scalar left, Scalar right) { return std::max(left, right); });
+}
+}  // namespace detail
+
 /// Each particle's candidates within support_radius + skin, found once by a CellList and then
 /// scanned by every pass until a particle has moved more than skin / 2 (Verlet 1967, Phys. Rev.
 /// 159, 98; Allen & Tildesley 1987, Computer Simulation of Liquids, sec. 5.3.1). Use:
@@ -111,14 +128,10 @@ class VerletList {
   /// their count is unchanged), so that for_each_neighbour misses no pair within the support.
   [[nodiscard]] bool valid(std::span<const VecT> positions) const {
     if (positions.size() != anchor_.size() || first_.size() != anchor_.size()) return false;
-    const auto n = static_cast<std::int64_t>(positions.size());
-    const Scalar max_sq = parallel::reduce(
-        n, Scalar(0),
-        [&](std::int64_t i, Scalar& max) {
-          max = std::max(max, offset_min_image(positions[i], anchor_[i]).squaredNorm());
-        },
-        [](Scalar left, Scalar right) { return std::max(left, right); });
-    return max_sq <= half_skin_sq_;
+    return detail::largest_move_sq(positions, std::span<const VecT>(anchor_),
+                                   [this](const VecT& a, const VecT& b) {
+                                     return offset_min_image(a, b);
+                                   }) <= half_skin_sq_;
   }
 
   /// Calls f(j, r_ij, r_sq) for every j != i with r_sq = |r_ij|^2 < support_radius^2, r_ij =
