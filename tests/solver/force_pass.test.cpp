@@ -35,13 +35,14 @@ void disorder(Solver& solver) {
   }
 }
 
-/// Evaluates the rates and compares them, and the step, with the brute-force sums.
-template <class Solver>
-void check_against_all_pairs(Solver& solver) {
+/// Evaluates the rates and compares them, and the step, with the brute-force sums. `evaluate`
+/// computes them (returning the step): by default Solver::evaluate_rates.
+template <class Solver, class Evaluate>
+void check_against_all_pairs(Solver& solver, Evaluate&& evaluate) {
   constexpr int Dim = Solver::dimension;
   using Vec = typename Solver::VecType;
   disorder(solver);
-  const double dt = solver.evaluate_rates();
+  const double dt = evaluate(solver);
   const auto& particles = solver.particles();
   const auto& x = particles.template get<silt::field::Position>();
   const auto& v = particles.template get<silt::field::Velocity>();
@@ -135,10 +136,23 @@ void check_against_all_pairs(Solver& solver) {
   CHECK(dt == Approx(dt_ref).epsilon(1e-12));
 }
 
+template <class Solver>
+void check_against_all_pairs(Solver& solver) {
+  check_against_all_pairs(solver, [](Solver& s) { return s.evaluate_rates(); });
+}
+
 silt::SolverConfig<2> config_2d(double dx) {
   silt::SolverConfig<2> config;
   config.particle_spacing = dx;
   return config;
+}
+
+/// A block of water 0.1 m square in the corner of a tank 0.3 x 0.2 m, 4 layers of walls.
+silt::Scene<2> block_in_tank(double dx) {
+  silt::Scene<2> scene(dx);
+  scene.add_fluid_block({P2(0.0, 0.0), P2(0.1, 0.1)});
+  scene.add_tank({P2(0.0, 0.0), P2(0.3, 0.2)}, 4);
+  return scene;
 }
 
 }  // namespace
@@ -147,9 +161,7 @@ TEST_CASE("The force pass sums every pair once on each side: dynamic walls and d
           "[solver][force_pass]") {
   using Solver = silt::Solver<2, silt::diffusion::DeltaSph>;
   const double dx = 0.01;
-  silt::Scene<2> scene(dx);
-  scene.add_fluid_block({P2(0.0, 0.0), P2(0.1, 0.1)});
-  scene.add_tank({P2(0.0, 0.0), P2(0.3, 0.2)}, 4);
+  const silt::Scene<2> scene = block_in_tank(dx);
   Solver solver(config_2d(dx), scene);
   check_against_all_pairs(solver);
 }
@@ -283,3 +295,157 @@ TEST_CASE("The force pass sums every pair once on each side: two materials, impl
   CHECK(drho_error <= 1e-10 * drho_scale);
   CHECK(dt == Approx(dt_ref).epsilon(1e-12));
 }
+
+#if defined(SILT_LANES)
+namespace {
+
+/// Checks the force pass in lanes Lanes (detail::lane_pair_sums) against the brute-force sums,
+/// whatever lanes the target's own builds use: the rates are evaluated as usual (for the
+/// pressures), then the pair sums redone in Lanes. The walls move too (random velocities up to
+/// 1 m/s), so that a wall-wall pair would add to a wall's density rate. The lane pass must have
+/// run (its workspace filled), not the symmetric pass it falls back to.
+template <class Lanes, class Solver>
+void check_lanes_against_all_pairs(Solver& solver) {
+  STATIC_REQUIRE(silt::detail::lane_force_pass_v<Solver, Lanes>);
+  std::mt19937 random(678);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  auto& particles = solver.particles();
+  auto& v = particles.template get<silt::field::Velocity>();
+  const auto& kind = particles.template get<silt::field::ParticleKind>();
+  for (std::size_t i = 0; i < solver.size(); ++i)
+    if (kind[i] != silt::field::Kind::fluid)
+      for (int d = 0; d < Solver::dimension; ++d) v[i][d] = unit(random);
+  silt::detail::LaneFields<Solver::dimension, double> lanes_of;
+  check_against_all_pairs(solver, [&](Solver& s) {
+    s.evaluate_rates();
+    return silt::detail::force_pass<Lanes>(s, lanes_of);
+  });
+  CHECK(lanes_of.x[0].size() >= solver.size());
+}
+
+}  // namespace
+
+TEST_CASE("The force pass in lanes sums every pair on each side: dynamic walls and delta-SPH",
+          "[solver][force_pass][lanes]") {
+  // 4 and 8 lanes: the rows of 3 cells hold 20-40 slots here, so both widths end rows in
+  // partly filled vectors, whose lanes past the row's end must stay out of the sums.
+  using Solver = silt::Solver<2, silt::diffusion::DeltaSph>;
+  const double dx = 0.01;
+  const silt::Scene<2> scene = block_in_tank(dx);
+  Solver four(config_2d(dx), scene);
+  check_lanes_against_all_pairs<silt::lanes::Fixed<double, 4>>(four);
+  Solver eight(config_2d(dx), scene);
+  check_lanes_against_all_pairs<silt::lanes::Fixed<double, 8>>(eight);
+}
+
+TEST_CASE("The force pass in lanes sums every pair on each side: a grid one cell wide",
+          "[solver][force_pass][lanes]") {
+  // A column one cell wide: each row of the stencil is one cell, and the slots after it (the
+  // next row's) lie within the support of the particles near its top, so the lanes past a
+  // row's end must be masked by index, not only by distance, or they count twice.
+  using Solver = silt::Solver<2, silt::diffusion::DeltaSph>;
+  const double dx = 0.01;
+  silt::Scene<2> scene(dx);
+  scene.add_fluid_block({P2(0.0, 0.0), P2(0.03, 0.2)});
+  scene.add_tank({P2(0.0, 0.0), P2(0.03, 0.3)}, 1);  // walls from x = -0.005 to 0.035 m
+  auto config = config_2d(dx);
+  config.domain = {P2(-0.015, -0.015), P2(0.045, 0.35)};
+  Solver solver(config, scene);
+  REQUIRE(solver.neighbour_grid().cell_count(0) == 1);
+  check_lanes_against_all_pairs<silt::lanes::Fixed<double, 8>>(solver);
+}
+
+TEST_CASE("The force pass in lanes sums every pair on each side: no density diffusion, 3D",
+          "[solver][force_pass][lanes]") {
+  using P3 = silt::Vec<3, double>;
+  {
+    using Solver = silt::Solver<2>;
+    const double dx = 0.01;
+    const silt::Scene<2> scene = block_in_tank(dx);
+    Solver solver(config_2d(dx), scene);
+    check_lanes_against_all_pairs<silt::lanes::Fixed<double, 4>>(solver);
+  }
+  {
+    // 9 rows of cells per particle, and walls on every face.
+    using Solver = silt::Solver<3, silt::diffusion::DeltaSph>;
+    const double dx = 0.02;
+    silt::Scene<3> scene(dx);
+    scene.add_fluid_block({P3(0.0, 0.0, 0.0), P3(0.12, 0.1, 0.1)});
+    scene.add_tank({P3(0.0, 0.0, 0.0), P3(0.2, 0.1, 0.16)}, 4);
+    silt::SolverConfig<3> config;
+    config.particle_spacing = dx;
+    Solver solver(config, scene);
+    check_lanes_against_all_pairs<silt::lanes::Fixed<double, 8>>(solver);
+  }
+}
+
+TEST_CASE("The force pass in lanes: periodic axes fall back to the symmetric pass",
+          "[solver][force_pass][lanes]") {
+  using Solver = silt::Solver<2, silt::diffusion::DeltaSph>;
+  const double dx = 0.01;
+  silt::Scene<2> scene(dx);
+  scene.add_fluid_block({P2(0.0, 0.0), P2(0.24, 0.16)});
+  auto config = config_2d(dx);
+  config.periodic = {true, false};
+  config.domain = {P2(0.0, 0.0), P2(0.24, 0.3)};
+  Solver solver(config, scene);
+  silt::detail::LaneFields<2, double> lanes_of;
+  check_against_all_pairs(solver, [&](Solver& s) {
+    s.evaluate_rates();
+    return silt::detail::force_pass<silt::lanes::Fixed<double, 4>>(s, lanes_of);
+  });
+  CHECK(lanes_of.x[0].empty());
+}
+
+TEST_CASE("The force pass in lanes, in float, agrees with the symmetric pass",
+          "[solver][force_pass][lanes]") {
+  // Single precision: the two passes add the same terms in other orders, so they agree to
+  // float rounding of the sums (relative 1e-7 per term, a few hundred terms), checked at 1e-5
+  // of the largest value; a missing or doubled term is of order 1e-2 of it.
+  using Solver = silt::Solver<2, silt::diffusion::DeltaSph, silt::Precision<float>>;
+  using Vec = Solver::VecType;
+  const double dx = 0.01;
+  const silt::Scene<2> scene = block_in_tank(dx);
+  Solver solver(config_2d(dx), scene);
+  disorder(solver);
+  silt::detail::LaneFields<2, float> lanes_of;
+  solver.evaluate_rates();
+  const float dt_symmetric = silt::detail::force_pass<void>(solver, lanes_of);
+  const auto& particles = solver.particles();
+  const std::vector<Vec> a = particles.get<silt::field::Acceleration>();
+  const std::vector<float> drho = particles.get<silt::field::DensityRate>();
+  const float dt_lanes = silt::detail::force_pass<silt::lanes::Fixed<float, 8>>(solver, lanes_of);
+  REQUIRE(lanes_of.x[0].size() >= solver.size());
+  const auto& a_lanes = particles.get<silt::field::Acceleration>();
+  const auto& drho_lanes = particles.get<silt::field::DensityRate>();
+  double a_scale = 0, drho_scale = 0, a_error = 0, drho_error = 0;
+  for (std::size_t i = 0; i < solver.size(); ++i) {
+    a_scale = std::max(a_scale, double(a[i].norm()));
+    drho_scale = std::max(drho_scale, double(std::abs(drho[i])));
+    a_error = std::max(a_error, double((a_lanes[i] - a[i]).norm()));
+    drho_error = std::max(drho_error, double(std::abs(drho_lanes[i] - drho[i])));
+  }
+  CHECK(a_error <= 1e-5 * a_scale);
+  CHECK(drho_error <= 1e-5 * drho_scale);
+  CHECK(dt_lanes == Approx(dt_symmetric).epsilon(1e-5));
+}
+
+TEST_CASE("The force pass in lanes only for the compositions it has a lane form for",
+          "[solver][force_pass][lanes]") {
+  using Lanes = silt::lanes::Fixed<double, 4>;
+  STATIC_REQUIRE(
+      silt::detail::lane_force_pass_v<silt::Solver<2, silt::diffusion::DeltaSph>, Lanes>);
+  // Walls with a no-slip velocity, a per-particle viscosity, a kernel with pieces, two
+  // materials, a neighbour list: the symmetric pass.
+  STATIC_REQUIRE(
+      !silt::detail::lane_force_pass_v<silt::Solver<2, silt::boundary::DynamicNoSlip>, Lanes>);
+  STATIC_REQUIRE(
+      !silt::detail::lane_force_pass_v<silt::Solver<2, silt::viscosity::Laminar>, Lanes>);
+  STATIC_REQUIRE(
+      !silt::detail::lane_force_pass_v<silt::Solver<2, silt::kernel::CubicSpline>, Lanes>);
+  STATIC_REQUIRE(!silt::detail::lane_force_pass_v<
+                 silt::Solver<2, silt::phase::WaterSediment<silt::rheology::MuI>,
+                              silt::effective_pressure::TerzaghiColumn>,
+                 Lanes>);
+}
+#endif

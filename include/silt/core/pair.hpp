@@ -3,6 +3,7 @@
 /// What a pair policy sees of one interacting pair (i, j): geometry, kernel gradient, state.
 #pragma once
 
+#include <silt/core/lanes.hpp>
 #include <silt/core/types.hpp>
 
 namespace silt {
@@ -35,6 +36,7 @@ template <int Dim, class Scalar>
 /// One pair seen from particle i. r_ij = x_i - x_j, v_ij = v_i - v_j, grad_w = grad_i W_ij.
 template <int Dim, class Scalar>
 struct Pair {
+  using vector_type = Vec<Dim, Scalar>;
   Index i;
   Index j;
   Vec<Dim, Scalar> r_ij;
@@ -53,7 +55,7 @@ struct Pair {
   Scalar inverse_density_product_ = Scalar(1) / (rho_i * rho_j);
 
   /// r_ij . grad_i W_ij (negative inside the support).
-  [[nodiscard]] Scalar r_dot_grad() const { return r_ij.dot(grad_w); }
+  [[nodiscard]] Scalar r_dot_grad() const { return lanes::dot(r_ij, grad_w); }
   /// (r_ij . grad_i W_ij) / r_ij^2, the kernel's gradient factor F(r_ij) (grad_w = F r_ij): the
   /// Brookshaw Laplacian's weight without a regulariser, finite for every kernel here; 0 for
   /// coincident particles, whose grad_w is 0.
@@ -62,6 +64,29 @@ struct Pair {
   }
   [[nodiscard]] Scalar inverse_distance_sq() const { return inverse_distance_sq_; }
   [[nodiscard]] Scalar inverse_density_product() const { return inverse_density_product_; }
+};
+
+/// Lanes of pairs seen from one particle i, for the pair terms that have a lane form: T is a
+/// vector of lanes (lanes::Native), one pair per lane, with the members of Pair that those
+/// terms read. A pair term written on `PairT` with lanes::dot and lanes::select (no branch on a
+/// pair's values) serves both (viscosity::Artificial, diffusion::DeltaSph).
+template <int Dim, class Scalar, class T>
+struct LanePair {
+  using vector_type = lanes::Vector<Dim, T>;
+  vector_type r_ij;
+  T r_sq;
+  vector_type grad_w;
+  vector_type v_ij;
+  T rho_i;
+  T rho_j;
+  T m_j;
+  const PairConstants<Dim, Scalar>& constants;
+  T inverse_distance_sq_ = T(1) / (r_sq + constants.eta_sq);
+  T inverse_density_product_ = T(1) / (rho_i * rho_j);
+
+  [[nodiscard]] T r_dot_grad() const { return lanes::dot(r_ij, grad_w); }
+  [[nodiscard]] T inverse_distance_sq() const { return inverse_distance_sq_; }
+  [[nodiscard]] T inverse_density_product() const { return inverse_density_product_; }
 };
 
 }  // namespace silt

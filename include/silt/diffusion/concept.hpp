@@ -21,6 +21,8 @@ namespace silt {
 ///   void validate() const;
 /// };
 /// ```
+/// A density_rate templated on the pair type that also takes a LanePair (core/pair.hpp), with no
+/// branch on the pair's values, lets the force pass run in vector lanes (diffusion::DeltaSph).
 /// diffusion::None (enabled = false) has no term and costs nothing.
 template <class D, int Dim, class Scalar>
 concept DiffusionPolicy = std::is_same_v<typename D::family, family::density_diffusion> &&

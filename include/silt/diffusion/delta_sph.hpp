@@ -5,6 +5,7 @@
 
 #include <silt/core/detail/always_inline.hpp>
 #include <silt/core/family.hpp>
+#include <silt/core/lanes.hpp>
 #include <silt/core/pair.hpp>
 #include <silt/core/validate.hpp>
 
@@ -27,17 +28,19 @@ struct DeltaSph {
   double coefficient = 0.1;            ///< delta, dimensionless
   bool hydrostatic_correction = true;  ///< Fourtakas et al. (2019) correction
 
-  /// The pair's D rho_i / Dt share (above). Always inlined into the pair loops
-  /// (docs/throughput.md, "Why the code is shaped so").
-  template <int Dim, class Scalar>
-  [[nodiscard]] SILT_ALWAYS_INLINE Scalar density_rate(const Pair<Dim, Scalar>& pair) const {
+  /// The pair's D rho_i / Dt share (above), for one Pair or the lanes of a LanePair. Always
+  /// inlined into the pair loops (docs/throughput.md, "Why the code is shaped so").
+  template <class PairT>
+  [[nodiscard]] SILT_ALWAYS_INLINE auto density_rate(const PairT& pair) const {
     const auto& k = pair.constants;
+    using Scalar = decltype(k.sound_speed);
+    using T = decltype(pair.rho_i);
     const Scalar c_sq = k.sound_speed * k.sound_speed;
     // c_0^2 (rho_ji - rho^H_ji): written with c_0^2 multiplied through, and m_j / rho_j as
     // m_j rho_i / (rho_i rho_j), so that the term needs no division of its own.
-    Scalar difference = (pair.rho_j - pair.rho_i) * c_sq;
+    T difference = (pair.rho_j - pair.rho_i) * c_sq;
     if (hydrostatic_correction) {
-      const Scalar p_hydro = -k.rest_density * k.gravity.dot(pair.r_ij);
+      const T p_hydro = -k.rest_density * lanes::dot(k.gravity, pair.r_ij);
       difference -= p_hydro;
     }
     // r_ji . grad_i W_ij = -r_ij . grad_i W_ij.

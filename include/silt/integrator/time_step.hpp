@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <silt/core/detail/always_inline.hpp>
+#include <silt/core/lanes.hpp>
 #include <silt/core/types.hpp>
 
 namespace silt::time_step {
@@ -18,10 +20,11 @@ template <class Scalar>
 
 /// |mu_ij| = h |v_ij . r_ij| / (r_ij^2 + eta^2) of one pair, from 1 / (r^2 + eta^2): the
 /// viscous-acoustic bound below takes its largest value over i's neighbours.
-template <int Dim, class Scalar>
-[[nodiscard]] Scalar pair_mu(Scalar h, const Vec<Dim, Scalar>& v_ij, const Vec<Dim, Scalar>& r_ij,
-                             Scalar inverse_distance_sq) {
-  return std::abs(h * v_ij.dot(r_ij) * inverse_distance_sq);
+/// For one pair, or for lanes of pairs (T a vector of lanes, VecT a lanes::Vector).
+template <class Scalar, class VecT, class T>
+[[nodiscard]] SILT_ALWAYS_INLINE T pair_mu(Scalar h, const VecT& v_ij, const VecT& r_ij,
+                                           T inverse_distance_sq) {
+  return lanes::abs(T(h * lanes::dot(v_ij, r_ij) * inverse_distance_sq));
 }
 
 /// The viscous-acoustic bound h / (c_0 + max_j |mu_ij|) (Monaghan & Kos 1999). It falls with

@@ -86,7 +86,8 @@ template <class Scalar>
 /// and exact: (x + |x|) is 2x or +0 without rounding, and halving it is exact.
 template <class Scalar>
 [[nodiscard]] inline Scalar positive_part(Scalar x) {
-  return (x + std::abs(x)) * Scalar(0.5);
+  using std::abs;              // and, for lanes (core/lanes.hpp), std::experimental::abs
+  return (x + abs(x)) * 0.5f;  // a float literal, exact, converts to every lane type
 }
 
 /// `mask == 1 ? if_one : if_zero` for a mask that is exactly 0 or 1, branch-free and exact for

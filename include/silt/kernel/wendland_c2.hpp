@@ -66,8 +66,10 @@ struct WendlandC2 {
 
     /// (1/r) dW/dr of Wendland (1995), finite at r = 0 (-5 alpha/h^(Dim+2)), so that
     /// grad_i W_ij = gradient_factor(|x_ij|) * x_ij; exactly 0 for r >= support_radius().
-    [[nodiscard]] Scalar gradient_factor(Scalar r) const {
-      const Scalar t = clamped(r);
+    /// r a Scalar, or lanes of distances (lanes::Native).
+    template <class T>
+    [[nodiscard]] T gradient_factor(T r) const {
+      const T t = clamped(r);
       return gradient_norm_ * (t * t * t);
     }
 
@@ -77,8 +79,9 @@ struct WendlandC2 {
       return Dim == 2 ? 7.0 / (4.0 * std::numbers::pi) : 21.0 / (16.0 * std::numbers::pi);
     }
     /// t = (1 - q/2)_+.
-    Scalar clamped(Scalar r) const {
-      return detail::positive_part((support_radius_ - r) * inv_support_radius_);
+    template <class T>
+    T clamped(T r) const {
+      return detail::positive_part(T((support_radius_ - r) * inv_support_radius_));
     }
 
     Scalar smoothing_length_;

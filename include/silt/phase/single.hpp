@@ -9,6 +9,7 @@
 #include <silt/core/family.hpp>
 #include <silt/core/fields.hpp>
 #include <silt/core/integrated.hpp>
+#include <silt/core/lanes.hpp>
 #include <silt/core/pair.hpp>
 #include <silt/core/policy.hpp>
 #include <silt/viscosity/concept.hpp>
@@ -84,15 +85,21 @@ struct Single::Bound {
   [[nodiscard]] SILT_ALWAYS_INLINE Scalar continuity(Scalar m_j, Scalar /*rho_i*/, Scalar /*rho_j*/,
                                                      const VecType& v_ij,
                                                      const VecType& grad_w) const {
-    return m_j * v_ij.dot(grad_w);
+    return m_j * lanes::dot(v_ij, grad_w);
   }
   /// Paper Eq. 6: m_j (P_i / rho_i^2 + P_j / rho_j^2) grad_i W_ij, to be subtracted.
   template <int Dim, class Scalar, class Particles>
   [[nodiscard]] SILT_ALWAYS_INLINE Vec<Dim, Scalar> pressure_acceleration(
       const Pair<Dim, Scalar>& pair, bool /*fluid_j*/, const Particles& particles) const {
     const auto& p_term = particles.template get<field::PressureTerm>();
-    const Scalar pressure_term = p_term[pair.i] + p_term[pair.j];
-    return (pair.m_j * pressure_term) * pair.grad_w;
+    return pressure_coefficient(pair.m_j, p_term[pair.i], p_term[pair.j]) * pair.grad_w;
+  }
+  /// Eq. 6's factor of grad_i W_ij, m_j (P_i / rho_i^2 + P_j / rho_j^2), from the two
+  /// PressureTerm values (scalars, or lanes of pairs).
+  template <class T>
+  [[nodiscard]] SILT_ALWAYS_INLINE static T pressure_coefficient(const T& m_j, const T& term_i,
+                                                                 const T& term_j) {
+    return m_j * (term_i + term_j);
   }
   /// Whether density diffusion joins fluid particles i and j (always, in one material).
   template <int Dim, class Scalar, class Particles>

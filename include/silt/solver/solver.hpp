@@ -236,7 +236,7 @@ class Solver {
       evaluate_gradients();
       update_halo();
     }
-    const Scalar force_dt = detail::force_pass(*this);
+    const Scalar force_dt = detail::force_pass<detail::force_lanes_t<Scalar>>(*this, lane_fields_);
     const Scalar dt = decomposition_.min(detail::policy_rates(*this, policies(), force_dt));
     rates_time_step_ =
         config_.fixed_time_step > 0 ? static_cast<Scalar>(config_.fixed_time_step) : dt;
@@ -349,10 +349,11 @@ class Solver {
   }
   /// Bytes held by the neighbour list (0 where the composition has none).
   [[nodiscard]] std::size_t neighbour_list_bytes() const { return neighbours_.list_bytes(); }
-  /// Bytes held by particle fields, the neighbour grid and the neighbour list, per particle.
+  /// Bytes held by particle fields, the neighbour grid and the neighbour list, and the force
+  /// pass's copy of its fields where it runs in lanes, per particle.
   [[nodiscard]] double bytes_per_particle() const {
     return static_cast<double>(field_bytes_per_particle()) +
-           static_cast<double>(neighbours_.memory_bytes()) /
+           static_cast<double>(neighbours_.memory_bytes() + lane_fields_.memory_bytes()) /
                static_cast<double>(std::max<std::size_t>(1, size()));
   }
 
@@ -433,6 +434,7 @@ class Solver {
   [[no_unique_address]] Decomposition decomposition_{};
   [[no_unique_address]] typename ViscousStage::template Workspace<Dim, Scalar> viscous_workspace_{};
   neighbour::Neighbours<Dim, Scalar, neighbour_list> neighbours_;
+  detail::LaneFields<Dim, Scalar> lane_fields_;  ///< the force pass's, where it runs in lanes
   Particles particles_;
   std::size_t fluid_count_ = 0;
   std::size_t scene_count_ = 0;  ///< particles in the scene

@@ -53,6 +53,9 @@ inline constexpr bool wall_gradient_viscosity_v = requires {
 ///   void validate() const;
 /// };
 /// ```
+/// An acceleration templated on the pair type that also takes a LanePair (core/pair.hpp), with
+/// no branch on the pair's values, lets the force pass run in vector lanes
+/// (viscosity::Artificial).
 /// A per-particle policy (`per_particle = true`) instead provides
 /// `Scalar particle_viscosity(const Mat<Dim, Scalar>& grad_u, Scalar pressure, Scalar density,
 /// Scalar& strain_rate) const` and `acceleration(pair, eta_i, eta_j)`; a stress-form one
@@ -82,7 +85,7 @@ concept ViscosityPolicy = std::is_same_v<typename V::family, family::viscosity> 
                          { v.template acceleration<Dim, Scalar>(pair, s, s) } -> std::convertible_to<Vec<Dim, Scalar>>;
                        })
          : requires(const V& v, const Pair<Dim, Scalar>& pair) {
-             { v.template acceleration<Dim, Scalar>(pair) } -> std::convertible_to<Vec<Dim, Scalar>>;
+             { v.acceleration(pair) } -> std::convertible_to<Vec<Dim, Scalar>>;
            });
 
 namespace viscosity {

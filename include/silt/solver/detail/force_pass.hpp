@@ -14,7 +14,9 @@
 #include <silt/core/parallel.hpp>
 #include <silt/core/types.hpp>
 #include <silt/integrator/time_step.hpp>
+#include <silt/solver/detail/lane_pass.hpp>
 #include <span>
+#include <type_traits>
 
 namespace silt::detail {
 
@@ -82,14 +84,13 @@ struct PairRates {
   }
 };
 
-/// Sets every particle's acceleration (gravity included; zero for boundary particles) and
-/// density rate from the pair terms, and returns the stable step of Monaghan & Kos (1999):
-/// CFL min over fluid i of sqrt(h / |a_i|) and h / (c_0 + max_j |mu_ij|), capped by the
-/// explicit viscous bound (with an implicit stage, of the pairs it leaves explicit). Each pair
-/// is visited once, over the cells, and its rates added to both particles (grad_j W_ji =
-/// -grad_i W_ij), each side with the constants of its own material.
+/// The symmetric pair sums of force_pass, in scalars: each pair is visited once, over the
+/// cells, and its rates added to both particles (grad_j W_ji = -grad_i W_ij), each side with the
+/// constants of its own material. Sets every particle's acceleration (without gravity) and
+/// density rate; returns the largest |mu_ij| of each material's particles.
 template <class System>
-typename System::scalar_type force_pass(System& system) {
+std::array<typename System::scalar_type, System::Materials::count> symmetric_pair_sums(
+    System& system) {
   using Scalar = typename System::scalar_type;
   using VecType = typename System::VecType;
   using Sums = PairRateSums<System::dimension, Scalar>;
@@ -103,7 +104,6 @@ typename System::scalar_type force_pass(System& system) {
   const std::span<const VecType> positions(x.data(), x.size());
   const auto constants = system.pair_constants();
   using Rates = PairRates<System>;
-  const Scalar h = kernel.smoothing_length();
   const auto n = static_cast<std::int64_t>(particles.size());
   const auto is_fluid = [&](Index i) { return kind[i] == field::Kind::fluid; };
   const auto gradient = [&](const VecType& r_ij, Scalar r_sq) SILT_ALWAYS_INLINE_LAMBDA -> VecType {
@@ -117,7 +117,7 @@ typename System::scalar_type force_pass(System& system) {
   // The largest |mu_ij| of each material's particles: the bound of material p is
   // h / (c_p + its largest |mu_ij|).
   using MaxMu = std::array<Scalar, System::Materials::count>;
-  const MaxMu max_mu = system.neighbours().template for_each_pair<MaxMu>(
+  return system.neighbours().template for_each_pair<MaxMu>(
       positions,
       [&](MaxMu& local_max_mu, Index i, auto&& later) SILT_ALWAYS_INLINE_LAMBDA {
         const bool fluid_i = is_fluid(i);
@@ -146,6 +146,58 @@ typename System::scalar_type force_pass(System& system) {
           left[phase] = std::max(left[phase], right[phase]);
         return left;
       });
+}
+
+/// The lanes the force pass runs in where the composition has a lane form: the target's widest
+/// vector of Scalar, if it holds at least 4 (AVX and wider; with SSE2's 2 doubles the lane pass
+/// is slower than the symmetric one, docs/throughput.md); void for the symmetric pass.
+template <class Scalar>
+struct ForceLanes {
+  using type = void;
+};
+#if defined(SILT_LANES)
+template <class Scalar>
+requires(lanes::width<lanes::Native<Scalar>> >= 4) struct ForceLanes<Scalar> {
+  using type = lanes::Native<Scalar>;
+};
+#endif
+template <class Scalar>
+using force_lanes_t = typename ForceLanes<Scalar>::type;
+
+/// Sets every particle's acceleration (gravity included; zero for boundary particles) and
+/// density rate from the pair terms, and returns the stable step of Monaghan & Kos (1999):
+/// CFL min over fluid i of sqrt(h / |a_i|) and h / (c_0 + max_j |mu_ij|), capped by the
+/// explicit viscous bound (with an implicit stage, of the pairs it leaves explicit). The pair
+/// sums are lane_pair_sums in `Lanes` (lane_pass.hpp, `lanes_of` its workspace) where the
+/// composition has a lane form for them (lane_force_pass_v) and the grid no periodic axis,
+/// symmetric_pair_sums otherwise; `Lanes` = void for the symmetric pass always.
+template <class Lanes = force_lanes_t<double>, class System>
+typename System::scalar_type force_pass(
+    System& system, LaneFields<System::dimension, typename System::scalar_type>& lanes_of) {
+  using Scalar = typename System::scalar_type;
+  auto& particles = system.particles();
+  const auto& kind = particles.template get<field::ParticleKind>();
+  auto& a = particles.template get<field::Acceleration>();
+  const auto& materials = system.materials();
+  const auto constants = system.pair_constants();
+  const Scalar h = system.kernel().smoothing_length();
+  const auto n = static_cast<std::int64_t>(particles.size());
+  const auto is_fluid = [&](Index i) { return kind[i] == field::Kind::fluid; };
+  std::array<Scalar, System::Materials::count> max_mu{};
+  bool summed = false;
+#if defined(SILT_LANES)
+  if constexpr (!std::is_void_v<Lanes>) {
+    if constexpr (lane_force_pass_v<System, Lanes>) {
+      const auto& periodic = system.neighbour_grid().config().periodic;
+      if (std::none_of(periodic.begin(), periodic.end(), [](bool p) { return p; })) {
+        max_mu[0] = lane_pair_sums<Lanes>(system, lanes_of);
+        summed = true;
+      }
+    }
+  }
+#endif
+  if (!summed) max_mu = symmetric_pair_sums(system);
+  static_cast<void>(lanes_of);
   // Gravity added; a fluid particle's force bound (not a halo copy's, whose sums lack the
   // neighbours beyond the halo).
   const Scalar min_dt_force = parallel::reduce(
