@@ -19,12 +19,8 @@
 namespace {
 
 using silt::examples::WaterDamBreak;
-/// The example's composition (WaterDamBreak::Solver) in float.
-using FloatSolver =
-    silt::Solver<2, silt::Precision<float>, silt::diffusion::DeltaSph, silt::integrator::Leapfrog>;
-static_assert(std::is_same_v<FloatSolver::Integrator, WaterDamBreak::Solver::Integrator> &&
-                  std::is_same_v<FloatSolver::Diffusion, WaterDamBreak::Solver::Diffusion>,
-              "FloatSolver: the example's composition but for the precision");
+/// The example's composition in float.
+using FloatSolver = WaterDamBreak::FloatSolver;
 
 constexpr int warm_up_steps = 20;
 

@@ -19,6 +19,9 @@ namespace silt::examples {
 /// evaluation per step).
 struct WaterDamBreak {
   using Solver = silt::Solver<2, diffusion::DeltaSph, integrator::Leapfrog>;
+  /// The same composition in single precision (`water_dam_break --precision float`).
+  using FloatSolver =
+      silt::Solver<2, diffusion::DeltaSph, integrator::Leapfrog, silt::Precision<float>>;
 
   double column_width = 1.0;          ///< L, m
   double dx = 0.02;                   ///< particle spacing, m

@@ -30,7 +30,11 @@ std::vector<std::pair<double, double>> read_front_data() {
 
 }  // namespace
 
-TEST_CASE("Water dam break front follows Koshizuka and Oka (1996)", "[examples][physics]") {
+// In double and in float (`water_dam_break --precision float`), which takes the force pass in
+// vector lanes on every x86-64 build.
+TEMPLATE_TEST_CASE("Water dam break front follows Koshizuka and Oka (1996)", "[examples][physics]",
+                   silt::examples::WaterDamBreak::Solver,
+                   silt::examples::WaterDamBreak::FloatSolver) {
   const auto data = read_front_data();
   if (data.empty()) SILT_SKIP("koshizuka_oka1996/front.tsv not found under SILT_DATA_DIR");
 
@@ -38,7 +42,7 @@ TEST_CASE("Water dam break front follows Koshizuka and Oka (1996)", "[examples][
   silt::examples::WaterDamBreak setup;
   setup.column_width = 0.5;  // a different scale: the comparison goes through Z(T)
   setup.dx = setup.column_width / 25;
-  auto solver = setup.make_solver();
+  auto solver = setup.make_solver<TestType>();
   const double time_scale = std::sqrt(2 * g / setup.column_width);  // T = t * time_scale
 
   double worst = 0;

@@ -191,6 +191,7 @@ template <class Solver>
       .set("wall_seconds", report.wall_seconds)
       .set("particle_steps_per_second", report.particle_steps_per_second)
       .set("bytes_per_particle", solver.bytes_per_particle())
+      .set("precision", sizeof(typename Solver::scalar_type) == 4 ? "float" : "double")
       .set("smoothing_ratio", solver.config().smoothing_ratio)
       .set("cfl", solver.config().cfl)
       .set("state_hash", hex(report.state_hash))

@@ -171,7 +171,7 @@ using force_lanes_t = typename ForceLanes<Scalar>::type;
 /// sums are lane_pair_sums in `Lanes` (lane_pass.hpp, `lanes_of` its workspace) where the
 /// composition has a lane form for them (lane_force_pass_v) and the grid no periodic axis,
 /// symmetric_pair_sums otherwise; `Lanes` = void for the symmetric pass always.
-template <class Lanes = force_lanes_t<double>, class System>
+template <class Lanes, class System>
 typename System::scalar_type force_pass(
     System& system, LaneFields<System::dimension, typename System::scalar_type>& lanes_of) {
   using Scalar = typename System::scalar_type;
