@@ -96,6 +96,7 @@ if(SILT_BUILD_TESTS)
     "water_dam_break|repeated_flag|--dx: given twice, '0.04' then '0.05'|--dx|0.04|--dx|0.05"
     "water_dam_break|dx_too_coarse|dx = 3 m is invalid: at most L / 4 = 0.25 m|--dx|3"
     "water_dam_break|unknown_precision|--precision.*'half' is not one of double.float|--precision|half"
+    "dam_break_3d|unknown_precision|--precision.*'half' is not one of double.float|--precision|half"
     # An impossible spacing is refused before anything is allocated (TIMEOUT below).
     "water_dam_break|impossible_dx|spacing 1e-09 m would bring the scene to 2e\\+18 particles, about .* GB|--dx|1e-9"
     "movable_bed_dam_break|dx_not_a_divisor|^movable_bed_dam_break: dx = 0.04 m is invalid: must divide 0.05 m|--dx|0.04"

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 /// @file
-/// The command-line flags of the water examples' physics, stated once.
+/// The command-line flags of the water examples' physics and precision, stated once.
 #pragma once
 
 #include <silt/app/command_line.hpp>
+#include <string>
 
 namespace silt::examples {
 
@@ -16,6 +17,15 @@ void add_water_options(silt::app::CommandLine& cli, Setup& setup) {
   cli.add_option("--sound-speed-factor", setup.sound_speed_factor,
                  "c_0 as a multiple of sqrt(2 g H), the largest free-fall speed", 1.0, 100.0);
   cli.add_option("--smoothing-ratio", setup.smoothing_ratio, "h / dx", 1.0, 4.0);
+}
+
+/// --precision double|float into `precision` (default double): which of the example's two
+/// solvers, Solver or FloatSolver, runs.
+inline void add_precision_option(silt::app::CommandLine& cli, std::string& precision) {
+  cli.add_choice("--precision", precision,
+                 "the particles' fields and sums in double or float (what float costs in "
+                 "accuracy and saves in time: docs/accuracy-vs-time.md)",
+                 {"double", "float"});
 }
 
 }  // namespace silt::examples

@@ -32,6 +32,8 @@ namespace silt::examples {
 /// delta-SPH density diffusion and Monaghan's artificial viscosity, as in the 2D water dam break.
 struct MarinDamBreak {
   using Solver = silt::Solver<3, diffusion::DeltaSph>;
+  /// The same composition in single precision (`dam_break_3d --precision float`).
+  using FloatSolver = silt::Solver<3, diffusion::DeltaSph, silt::Precision<float>>;
   static constexpr double g = 9.81;
 
   double dx = 0.0322;                 ///< particle spacing, m: 3.22 m / 100
@@ -100,7 +102,9 @@ struct MarinDamBreak {
     std::vector<double> sums = analysis::water_column_sums(
         p.template get<field::Position>(), p.template get<field::Mass>(),
         p.template get<field::Density>(), every, solver.kernel(),
-        Vec<3, double>(gauge_x[static_cast<std::size_t>(k)], 0, 0), top, dz);
+        typename S::VecType(
+            static_cast<typename S::scalar_type>(gauge_x[static_cast<std::size_t>(k)]), 0, 0),
+        top, dz);
     solver.decomposition().sum_each(sums);
     return analysis::water_height_from(sums, top, dz);
   }

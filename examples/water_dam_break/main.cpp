@@ -57,10 +57,7 @@ int main(int argc, char** argv) {
                    silt::app::Range::above(0));
     silt::examples::add_water_options(cli, setup);
     std::string precision = "double";
-    cli.add_choice("--precision", precision,
-                   "the particles' fields and sums in double or float (what float costs in "
-                   "accuracy and saves in time: docs/accuracy-vs-time.md)",
-                   {"double", "float"});
+    silt::examples::add_precision_option(cli, precision);
     cli.append_help("--dx", setup.dx_rule() + " for the default L; default L/50");
     if (!cli.parse(argc, argv)) {
       std::cout << cli.exit_text();
