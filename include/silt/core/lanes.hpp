@@ -70,11 +70,20 @@ template <class T>
   using std::abs;
   return abs(a);
 }
+// GCC 12's AVX-512 sqrt intrinsic starts from a deliberately undefined vector, which
+// -Wmaybe-uninitialized reports wherever std::experimental::sqrt is inlined (-march=native).
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 template <class T>
 [[nodiscard]] SILT_ALWAYS_INLINE T sqrt(const T& a) {
   using std::sqrt;
   return sqrt(a);
 }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 /// A Dim-vector of lanes: component d of lane l is the d-th coordinate of pair l.
 template <int Dim, class T>

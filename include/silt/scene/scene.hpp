@@ -147,7 +147,7 @@ class Scene {
     if (layers < 1) throw_invalid("layers", layers, "[1, 100]");
     Box<Dim, double> outer = inner;
     outer.lower.array() -= layers * spacing_;
-    outer.upper.head(Dim - 1).array() += layers * spacing_;
+    outer.upper.template head<Dim - 1>().array() += layers * spacing_;
     // The shell: the outer lattice less the inner box's, which fills the top rows of it.
     const double shell = lattice_points(outer) - lattice_points(inner);
     return add_lattice(
