@@ -18,10 +18,9 @@
 namespace silt::lanes {
 
 #if defined(__cpp_lib_experimental_parallel_simd)
+/// Vector lanes are available: std::experimental::simd (Parallelism TS 2, in libstdc++ from
+/// GCC 11, also with Clang). Without it every pass uses scalar pair terms.
 #define SILT_LANES 1
-/// Whether vector lanes are available: std::experimental::simd (Parallelism TS 2, in libstdc++
-/// from GCC 11, also with Clang). Without it every pass uses scalar pair terms.
-inline constexpr bool available = true;
 namespace stdx = std::experimental;
 /// The widest vector of Scalar the target has (2 doubles with SSE2, 4 with AVX, 8 with AVX-512).
 template <class Scalar>
@@ -29,8 +28,6 @@ using Native = stdx::native_simd<Scalar>;
 /// A vector of exactly `width` lanes, whatever the target (several registers, or emulated).
 template <class Scalar, int width>
 using Fixed = stdx::fixed_size_simd<Scalar, width>;
-#else
-inline constexpr bool available = false;
 #endif
 
 /// Lane count of T: 1 for a scalar.

@@ -204,48 +204,16 @@ class CellList {
   [[nodiscard]] SILT_ALWAYS_INLINE CandidateRanges candidate_ranges(Index i,
                                                                     Index j_first = 0) const {
     assert(i < sorted_cell_.size());
-    std::array<detail::AxisStencil, Dim> stencil;
-    Index cell = sorted_cell_[i];
-    for (int d = 0; d < Dim; ++d) {
-      stencil[d] = detail::axis_stencil(cell % counts_[d], counts_[d], config_.periodic[d]);
-      cell /= counts_[d];
-    }
-    CandidateRanges c;
-    auto add = [&](Index begin, Index end, bool min_image) {
-      if (begin < end) c.ranges[c.count++] = {begin, end, min_image};
-    };
-    // One row of the grid: along x the stencil is one or two contiguous ranges of cells. The
-    // full minimum image only where a periodic wrap is involved; the common interior case is a
-    // plain subtraction.
-    auto add_row = [&](Index row_start, bool row_wraps) {
-      for (int k = 0; k < stencil[0].run_count; ++k) {
-        const detail::AxisRun& run = stencil[0].runs[k];
-        const Index begin = std::max(cell_start_[row_start + run.first], j_first);
-        const Index end = cell_start_[row_start + run.last + 1];
-        const bool min_image = row_wraps || run.wraps || any_outside_;
-        if (begin <= i && i < end) {  // i's own cell: leave i out
-          add(begin, i, min_image);
-          add(i + 1, end, min_image);
-        } else {
-          add(begin, end, min_image);
-        }
-      }
-    };
-    for (int ky = 0; ky < stencil[1].run_count; ++ky) {
-      const detail::AxisRun& ry = stencil[1].runs[ky];
-      for (Index cy = ry.first; cy <= ry.last; ++cy) {
-        if constexpr (Dim == 2) {
-          add_row(cy * counts_[0], ry.wraps);
-        } else {
-          for (int kz = 0; kz < stencil[2].run_count; ++kz) {
-            const detail::AxisRun& rz = stencil[2].runs[kz];
-            for (Index cz = rz.first; cz <= rz.last; ++cz)
-              add_row((cz * counts_[1] + cy) * counts_[0], ry.wraps || rz.wraps);
-          }
-        }
-      }
-    }
-    return c;
+    return ranges_around(sorted_cell_[i], i, j_first);
+  }
+
+  /// The slots of the cells around cell c (row-major, x fastest) and of c itself, as
+  /// candidate_ranges gives them for a particle of c but with no slot left out: one range per
+  /// run of adjacent cells along x, so that a pass gathering for every particle of c (the
+  /// particle's own slot contributing nothing) reads the same candidates.
+  [[nodiscard]] SILT_ALWAYS_INLINE CandidateRanges cell_ranges(std::size_t c) const {
+    assert(c < cell_count());
+    return ranges_around(static_cast<Index>(c), no_slot, 0);
   }
 
   /// x mapped into [lower, upper) on periodic axes; other axes unchanged.
@@ -302,6 +270,55 @@ class CellList {
     if (!(s >= 0)) s = 0;
     if (s > count - 1) s = count - 1;
     return static_cast<Index>(s);
+  }
+
+  /// No slot: nothing left out of ranges_around.
+  static constexpr Index no_slot = std::numeric_limits<Index>::max();
+
+  /// The candidate ranges of the cells around `cell`, slots j >= j_first, slot i left out.
+  [[nodiscard]] SILT_ALWAYS_INLINE CandidateRanges ranges_around(Index cell, Index i,
+                                                                 Index j_first) const {
+    std::array<detail::AxisStencil, Dim> stencil;
+    for (int d = 0; d < Dim; ++d) {
+      stencil[d] = detail::axis_stencil(cell % counts_[d], counts_[d], config_.periodic[d]);
+      cell /= counts_[d];
+    }
+    CandidateRanges c;
+    auto add = [&](Index begin, Index end, bool min_image) {
+      if (begin < end) c.ranges[c.count++] = {begin, end, min_image};
+    };
+    // One row of the grid: along x the stencil is one or two contiguous ranges of cells. The
+    // full minimum image only where a periodic wrap is involved; the common interior case is a
+    // plain subtraction.
+    auto add_row = [&](Index row_start, bool row_wraps) {
+      for (int k = 0; k < stencil[0].run_count; ++k) {
+        const detail::AxisRun& run = stencil[0].runs[k];
+        const Index begin = std::max(cell_start_[row_start + run.first], j_first);
+        const Index end = cell_start_[row_start + run.last + 1];
+        const bool min_image = row_wraps || run.wraps || any_outside_;
+        if (begin <= i && i < end) {  // i's own cell: leave i out (no_slot is past every slot)
+          add(begin, i, min_image);
+          add(i + 1, end, min_image);
+        } else {
+          add(begin, end, min_image);
+        }
+      }
+    };
+    for (int ky = 0; ky < stencil[1].run_count; ++ky) {
+      const detail::AxisRun& ry = stencil[1].runs[ky];
+      for (Index cy = ry.first; cy <= ry.last; ++cy) {
+        if constexpr (Dim == 2) {
+          add_row(cy * counts_[0], ry.wraps);
+        } else {
+          for (int kz = 0; kz < stencil[2].run_count; ++kz) {
+            const detail::AxisRun& rz = stencil[2].runs[kz];
+            for (Index cz = rz.first; cz <= rz.last; ++cz)
+              add_row((cz * counts_[1] + cy) * counts_[0], ry.wraps || rz.wraps);
+          }
+        }
+      }
+    }
+    return c;
   }
 
   /// Neighbours j >= j_first of sorted particle i, in the order of candidate_ranges.

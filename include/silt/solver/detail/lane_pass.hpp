@@ -83,10 +83,10 @@ inline constexpr std::int64_t lane_pass_chunk = 8;
 /// terms as PairRates::add, each pair seen once from each side: a fluid particle sums
 /// continuity, pressure and viscosity over every neighbour and density diffusion over its
 /// fluid neighbours; a boundary particle sums continuity over its fluid neighbours. A
-/// particle's candidates are the slots of the cells around the one the last sort put it in, as
-/// CellList::candidate_ranges gives them, with the particle's own slot (whose terms are all zero
-/// at r = 0): each row of cells one contiguous range, W slots at a time, the lanes past the
-/// row's end or beyond the support masked out of every sum. Each particle's sums are its own,
+/// particle's candidates are the slots of the cells around the one the last sort put it in
+/// (CellList::cell_ranges), its own slot included (its terms are all zero at r = 0): each row
+/// of cells one contiguous range, W slots at a time, the lanes past the row's end or beyond the
+/// support masked out of every sum. Each particle's sums are its own,
 /// in an order fixed by its candidates, whatever the thread count.
 template <class T, class System>
 typename System::scalar_type lane_pair_sums(
@@ -146,39 +146,15 @@ typename System::scalar_type lane_pair_sums(
   };
   const T lane_index([](auto l) { return Scalar(l); });
 
-  // Cells in parallel: a cell's particles share its candidate rows of cells, each row one
-  // contiguous range of slots (cells are row-major, x fastest; no periodic axis here).
-  std::array<Index, dim> counts{};
-  for (int d = 0; d < dim; ++d) counts[d] = cells.cell_count(d);
-  constexpr int rows_per_cell = dim == 2 ? 3 : 9;
+  // Cells in parallel: a cell's particles share its candidate ranges (CellList::cell_ranges,
+  // one per row of cells here, where no axis is periodic).
   return parallel::reduce_dynamic(
       static_cast<std::int64_t>(cells.cell_count()), lane_pass_chunk, Scalar(0),
       [&](std::int64_t cc, Scalar& max_mu) {
         const auto cell = static_cast<std::size_t>(cc);
         const auto [first, last] = cells.cell_slots(cell);
         if (first == last) return;
-        std::array<Index, dim> at{};
-        std::size_t rest = cell;
-        for (int d = 0; d < dim; ++d) {
-          at[d] = static_cast<Index>(rest % counts[d]);
-          rest /= counts[d];
-        }
-        const Index x_lo = at[0] > 0 ? at[0] - 1 : 0;
-        const Index x_hi = std::min(at[0] + 1, counts[0] - 1);
-        std::array<std::pair<Index, Index>, rows_per_cell> rows;
-        int row_count = 0;
-        const auto add_row = [&](std::size_t row_start) {
-          rows[static_cast<std::size_t>(row_count++)] = {cells.cell_slots(row_start + x_lo).first,
-                                                         cells.cell_slots(row_start + x_hi).second};
-        };
-        for (Index y = at[1] > 0 ? at[1] - 1 : 0; y <= std::min(at[1] + 1, counts[1] - 1); ++y) {
-          if constexpr (dim == 2) {
-            add_row(std::size_t{y} * counts[0]);
-          } else {
-            for (Index z = at[2] > 0 ? at[2] - 1 : 0; z <= std::min(at[2] + 1, counts[2] - 1); ++z)
-              add_row((std::size_t{z} * counts[1] + y) * counts[0]);
-          }
-        }
+        const auto rows = cells.cell_ranges(cell);
         for (Index i = first; i < last; ++i) {
           const bool fluid_i = kind[i] == field::Kind::fluid;
           LaneVec x_i;
@@ -192,8 +168,9 @@ typename System::scalar_type lane_pair_sums(
           LaneVec acc_sum;
           T drho_sum(0);
           T mu_max(0);
-          for (int row = 0; row < row_count; ++row) {
-            const auto [begin, end] = rows[static_cast<std::size_t>(row)];
+          for (int row = 0; row < rows.count; ++row) {
+            const Index begin = rows.ranges[static_cast<std::size_t>(row)].begin;
+            const Index end = rows.ranges[static_cast<std::size_t>(row)].end;
             for (Index j = begin; j < end; j += width) {
               LaneVec r_ij;
               for (int d = 0; d < dim; ++d) r_ij[d] = x_i[d] - load(lanes_of.x[d], j);
